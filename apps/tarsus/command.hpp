@@ -1,0 +1,27 @@
+#pragma once
+// Subcommand registry. A cmd_<name>.cpp file defines a setup function that adds its
+// subcommand to the CLI11 app and registers it with TARSUS_COMMAND(order, fn); main()
+// calls them in `order` (the order of DESIGN §5 in --help).
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+namespace tarsus::cli {
+
+using CommandSetup = std::function<void(CLI::App& app)>;
+
+struct Registrar {
+  Registrar(int order, CommandSetup setup);
+};
+
+void setup_all(CLI::App& app);
+
+// Prints text to stdout; used for human output so tests can capture it.
+void print(const std::string& text);
+
+}  // namespace tarsus::cli
+
+#define TARSUS_CONCAT_INNER(a, b) a##b
+#define TARSUS_CONCAT(a, b) TARSUS_CONCAT_INNER(a, b)
+#define TARSUS_COMMAND(order, fn) \
+  static const ::tarsus::cli::Registrar TARSUS_CONCAT(tarsus_registrar_, __LINE__)(order, fn)

@@ -1,0 +1,3 @@
+tarsus_add_module(core
+  SOURCES error.cpp rng.cpp file_io.cpp
+  DEPS Eigen3::Eigen)

@@ -1,0 +1,1 @@
+tarsus_add_tests(core DEPS tarsus::core)
