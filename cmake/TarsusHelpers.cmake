@@ -4,7 +4,7 @@ function(tarsus_target_settings target)
   target_compile_features(${target} PUBLIC cxx_std_20)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
-      -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wnull-dereference
+      -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
       -Wno-deprecated-copy)
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       # GCC 12 reports false -Wrestrict/-Wstringop-overflow inside libstdc++ string code.
