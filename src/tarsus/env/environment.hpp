@@ -8,6 +8,7 @@
 // own (mesh) frame; each step the caller passes the mesh frame's pose and velocity.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "tarsus/core/vec.hpp"
 #include "tarsus/shape/mesh.hpp"
@@ -30,6 +31,15 @@ struct StepStatus {
   std::string reason;  // when !ok: why the model went unstable (NaN, blow-up, ...)
 };
 
+// A regular height field for visualisation (VTK frames); node (i, j) at
+// (x0_m + i·spacing_m, y0_m + j·spacing_m), flat index j·nx + i.
+struct HeightField {
+  int nx = 0, ny = 0;
+  double x0_m = 0.0, y0_m = 0.0, spacing_m = 0.0;
+  std::vector<double> height_m;     // (nx·ny) surface height, world z
+  std::vector<double> pressure_pa;  // (nx·ny) contact pressure of the last step
+};
+
 class Environment {
  public:
   virtual ~Environment() = default;
@@ -41,6 +51,11 @@ class Environment {
   // Advances by dt seconds with the body in `state`; `wrench` receives the load on the body.
   virtual StepStatus step(const BodyState& state, double dt_s, Wrench& wrench) = 0;
   // An instance is used by one thread at a time; evaluators make one per worker.
+
+  // Optional: the material surface as a height field (terrain models); false if none.
+  virtual bool height_field(HeightField& /*out*/) const { return false; }
+  // Optional: the largest contact pressure on the body in the last step (Pa), 0 if unknown.
+  virtual double max_contact_pressure_pa() const { return 0.0; }
 };
 
 }  // namespace tarsus

@@ -1,0 +1,174 @@
+#pragma once
+// Divergence-free SPH (Bender & Koschier 2015, "Divergence-Free Smoothed Particle
+// Hydrodynamics"; 2017 TVCG version, Alg. 1–3) with Akinci et al. 2012 boundary particles.
+//
+// One step (STYLE 3) is the recipe
+//   boundary      body particles posed (kinematic), culled to the domain
+//   neighbours    cell lists (counting sort, cell = support H), per-particle lists with
+//                 cached kernel gradients (fluid–fluid and fluid–boundary)
+//   density       ρ_i/ρ0 = Σ_j V0 W_ij + Σ_b V_b W_ib, DFSPH factor α_i (eq. 8 with volumes)
+//   divergence    divergence-free solver: Dρ/Dt → 0 (Alg. 2)
+//   forces        gravity + laminar viscosity (Morris/Monaghan form, 2(d+2)ν Σ …)
+//   pressure      constant-density solver: ρ* → ρ0 (Alg. 3)
+//   integrate     x += Δt·v, body pose advanced, safety net for escaped particles
+// Densities are ratios ρ/ρ0 and pressures are stored as κ = p/ρ0 (m²/s²): the velocity
+// update of both solvers is Δv_i = −Δt Σ_j V0 (κ_i + κ_j) ∇W_ij − Δt Σ_b V_b κ_i ∇W_ib.
+// The force on the body is the opposite of what its boundary particles do to the fluid
+// (Akinci 2012, eq. 10), accumulated over every solver iteration as an impulse.
+//
+// Determinism: every pass is a per-particle gather writing only particle i; reductions
+// (errors, maxima, body impulse) are serial in index order, so results do not depend on
+// the thread count. Arrays are sized by set_fluid/set_*boundary/set_body; step() does
+// not allocate.
+#include <cstdint>
+#include <vector>
+
+#include "tarsus/core/vec.hpp"
+#include "tarsus/env/fluid/fluid_params.hpp"
+#include "tarsus/env/fluid/sph_kernel.hpp"
+
+namespace tarsus::fluid {
+
+struct StepStats {
+  double dt_s = 0.0;
+  int density_iterations = 0;
+  int divergence_iterations = 0;
+  double density_error = 0.0;     // final mean compression
+  double divergence_error = 0.0;  // final mean Δt·Dρ/Dt / ρ0
+  double max_speed_mps = 0.0;
+  int truncated_neighbours = 0;   // particles whose neighbour list overflowed (should be 0)
+  int escaped = 0;                // particles put back into the domain by the safety net
+  bool finite = true;
+};
+
+// Accumulated wall time per stage (s).
+struct StageTimes {
+  double boundary_s = 0, neighbours_s = 0, density_s = 0, divergence_s = 0, forces_s = 0,
+         pressure_s = 0, integrate_s = 0;
+  double total() const {
+    return boundary_s + neighbours_s + density_s + divergence_s + forces_s + pressure_s +
+           integrate_s;
+  }
+};
+
+// A uniform cell list over a box (cell size = support radius; points outside are clamped
+// into the border cells, which keeps every pair closer than H in adjacent cells).
+class CellGrid {
+ public:
+  void init(const Vec3& lo, const Vec3& hi, double cell_m);
+  // Serial stable counting sort of the n points: cell_start(c)..cell_start(c+1) index sorted().
+  void build(const double* x, const double* y, const double* z, std::size_t n);
+  int cell_of(double x, double y, double z) const;
+  void cell_coords(double x, double y, double z, int& i, int& j, int& k) const;
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  int nz() const { return nz_; }
+  int index(int i, int j, int k) const { return (k * ny_ + j) * nx_ + i; }
+  std::int32_t cell_start(int c) const { return start_[static_cast<std::size_t>(c)]; }
+  const std::vector<std::int32_t>& sorted() const { return sorted_; }
+  // Reserves for n points (build() then does not allocate up to n).
+  void reserve(std::size_t n);
+
+ private:
+  Vec3 lo_ = Vec3::Zero();
+  double inv_cell_ = 1.0;
+  int nx_ = 1, ny_ = 1, nz_ = 1;
+  std::vector<std::int32_t> start_;   // (cells + 1)
+  std::vector<std::int32_t> cell_;    // (n) cell of each point
+  std::vector<std::int32_t> sorted_;  // (n) point indices by cell, stable
+};
+
+// Akinci 2012 boundary volumes V_b = 1 / Σ_k W(x_b − x_k) over the set's own particles.
+std::vector<double> akinci_volumes(const std::vector<Vec3>& points, double support_m);
+
+class DfsphSolver {
+ public:
+  static constexpr int kMaxFluidNeighbours = 64;
+  static constexpr int kMaxBoundaryNeighbours = 48;
+
+  // domain: the box the fluid may occupy (grid extent; escaped particles are put back).
+  DfsphSolver(const FluidParams& params, const Vec3& domain_lo, const Vec3& domain_hi);
+
+  void set_fluid(const std::vector<Vec3>& positions);  // velocities zero
+  void set_static_boundary(const std::vector<Vec3>& positions);
+  // Body particles in the body frame (volumes from the set itself); empty clears it.
+  void set_body(const std::vector<Vec3>& local_positions);
+  // Pose and (constant over the step) velocity of the body frame at the start of the next step.
+  void set_body_motion(const Eigen::Isometry3d& pose, const Vec3& v_mps, const Vec3& w_radps);
+  const Eigen::Isometry3d& body_pose() const { return body_pose_; }
+
+  // Largest stable step: CFL cfl·d0/v_max (fluid and body speeds), capped at max_dt_s.
+  double stable_dt() const;
+  void step(double dt_s);
+  const StepStats& last_stats() const { return stats_; }
+  const StageTimes& stage_times() const { return times_; }
+  void reset_stage_times() { times_ = {}; }
+
+  // Impulse of the fluid on the body (N·s) and its moment about the body-frame origin
+  // (N·m·s, world frame) accumulated since the last take_body_impulse().
+  void take_body_impulse(Vec3& impulse_ns, Vec3& angular_impulse_nms);
+
+  std::size_t fluid_count() const { return px_.size(); }
+  std::size_t boundary_count() const { return bx_.size(); }
+  std::size_t static_boundary_count() const { return n_static_; }
+  std::size_t body_particle_count() const { return body_local_.size(); }
+  Vec3 position(std::size_t i) const { return {px_[i], py_[i], pz_[i]}; }
+  Vec3 velocity(std::size_t i) const { return {vx_[i], vy_[i], vz_[i]}; }
+  void set_velocity(std::size_t i, const Vec3& v) { vx_[i] = v.x(); vy_[i] = v.y(); vz_[i] = v.z(); }
+  double density_ratio(std::size_t i) const { return rho_[i]; }
+  // Pressure of the last step, p = ρ0 Σ κ over both solvers' iterations (Pa).
+  double pressure_pa(std::size_t i) const { return params_.density_kg_per_m3 * kappa_sum_[i]; }
+  const FluidParams& params() const { return params_; }
+  double particle_mass_kg() const { return mass_; }
+  double support_m() const { return kernel_.h; }
+  // Multiplies every fluid velocity by f (relaxation damping).
+  void scale_velocities(double f);
+  // FNV-1a hash of positions and velocities (determinism tests).
+  std::uint64_t state_hash() const;
+
+ private:
+  void pose_body();
+  void find_neighbours();
+  void compute_density_factor();
+  void divergence_solve(double dt);
+  void non_pressure_forces(double dt);
+  void pressure_solve(double dt);
+  void integrate(double dt);
+  // Shared by both solvers: κ_i from the source term, velocity update, new source term.
+  void apply_kappa(double dt);
+  void density_advection(double dt);
+  void divergence_advection();
+
+  FluidParams params_;
+  CubicSplineKernel kernel_;
+  double v0_ = 0.0, mass_ = 0.0, nu_ = 0.0;
+  Vec3 lo_, hi_;
+  CellGrid fluid_grid_, boundary_grid_;
+
+  // Fluid (n), SoA.
+  std::vector<double> px_, py_, pz_, vx_, vy_, vz_;
+  std::vector<double> rho_, factor_, adv_, kappa_, kappa_sum_, ax_, ay_, az_;
+  // Per-particle impulse on the body in this step (n): force and moment parts.
+  std::vector<double> jfx_, jfy_, jfz_, jtx_, jty_, jtz_;
+  std::vector<std::uint8_t> touches_body_;
+  // Neighbour lists (n × cap) with cached ∇W (float).
+  std::vector<std::int32_t> nf_count_, nb_count_;
+  std::vector<std::int32_t> nf_idx_, nb_idx_;
+  std::vector<float> nf_gx_, nf_gy_, nf_gz_, nb_gx_, nb_gy_, nb_gz_;
+
+  // Boundary: static walls first, then active body particles.
+  std::size_t n_static_ = 0;
+  std::vector<double> bx_, by_, bz_, bvx_, bvy_, bvz_, bvol_;
+  std::vector<double> static_x_, static_y_, static_z_, static_vol_;
+  std::vector<Vec3> body_local_;
+  std::vector<double> body_vol_;
+  Eigen::Isometry3d body_pose_ = Eigen::Isometry3d::Identity();
+  Vec3 body_v_ = Vec3::Zero(), body_w_ = Vec3::Zero();
+  std::size_t n_boundary_active_ = 0;
+
+  Vec3 impulse_ = Vec3::Zero(), angular_impulse_ = Vec3::Zero();
+  StepStats stats_;
+  StageTimes times_;
+};
+
+}  // namespace tarsus::fluid

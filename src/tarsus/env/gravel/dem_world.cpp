@@ -1,0 +1,903 @@
+#include "tarsus/env/gravel/dem_world.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+
+#include "tarsus/env/gravel/closest_point.hpp"
+
+namespace tarsus::gravel {
+namespace {
+
+constexpr int kWalls = 5;  // floor, x_min, x_max, y_min, y_max
+constexpr int kHist = 6;   // floats of history per contact: ξ (3), M_r (3)
+constexpr double kPi = 3.14159265358979323846;
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+inline void cross(const double a[3], const double b[3], double out[3]) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+}  // namespace
+
+DemWorld::DemWorld(const DemMaterial& material, const DemBox& box, const DemSettings& settings)
+    : mat_(material), box_(box), set_(settings) {
+  pair_law_ = make_contact_law(mat_.youngs_modulus_pa, mat_.poisson_ratio, mat_.restitution,
+                               mat_.friction, mat_.rolling_friction);
+  wall_law_ = make_contact_law(mat_.youngs_modulus_pa, mat_.poisson_ratio, mat_.restitution,
+                               mat_.wall_friction, mat_.rolling_friction);
+}
+
+int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
+  const double m = mat_.density_kg_per_m3 * 4.0 / 3.0 * kPi * radius_m * radius_m * radius_m;
+  x_.push_back(p.x()); y_.push_back(p.y()); z_.push_back(p.z());
+  vx_.push_back(v.x()); vy_.push_back(v.y()); vz_.push_back(v.z());
+  for (auto* a : {&wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_, &ty_, &tz_}) a->push_back(0.0);
+  x0_.push_back(p.x()); y0_.push_back(p.y()); z0_.push_back(p.z());
+  r_.push_back(radius_m);
+  inv_m_.push_back(1.0 / m);
+  inv_i_.push_back(1.0 / (0.4 * m * radius_m * radius_m));
+  awake_.push_back(1);
+  awake_next_.push_back(1);
+  quiet_steps_.push_back(0);
+  wall_hist_.resize(wall_hist_.size() + kWalls * kHist, 0.0f);
+  body_hist_.resize(body_hist_.size() + 3, 0.0f);
+  r_max_ = std::max(r_max_, radius_m);
+  r_min_ = std::min(r_min_, radius_m);
+  clear_pairs();
+  return int(x_.size() - 1);
+}
+
+void DemWorld::set_velocity(std::size_t i, const Vec3& v) {
+  vx_[i] = v.x(); vy_[i] = v.y(); vz_[i] = v.z();
+}
+void DemWorld::set_angular_velocity(std::size_t i, const Vec3& w) {
+  wx_[i] = w.x(); wy_[i] = w.y(); wz_[i] = w.z();
+}
+
+double DemWorld::rayleigh_time_s() const {
+  const double g = mat_.youngs_modulus_pa / (2.0 * (1.0 + mat_.poisson_ratio));
+  return kPi * r_min_ * std::sqrt(mat_.density_kg_per_m3 / g) /
+         (0.1631 * mat_.poisson_ratio + 0.8766);
+}
+
+void DemWorld::clear_pairs() {
+  list_valid_ = false;
+  forces_valid_ = false;
+  active_dirty_ = true;
+  row_start_.assign(size() + 1, 0);
+  pair_i_.clear(); pair_j_.clear(); hist_.clear();
+  col_start_.assign(size() + 1, 0);
+  col_pair_.clear();
+  awake_list_.clear();
+  for (std::size_t i = 0; i < size(); ++i) if (awake_[i]) awake_list_.push_back(int(i));
+}
+
+// ---- body ---------------------------------------------------------------------------
+
+void DemWorld::set_body(const TriangleMesh& mesh) {
+  vert_ = mesh.vertices;
+  tri_ = mesh.triangles;
+  tri_normal_.resize(tri_.size());
+  body_local_lo_ = Vec3::Constant(1e30);
+  body_local_hi_ = Vec3::Constant(-1e30);
+  for (const Vec3& v : vert_) {
+    body_local_lo_ = body_local_lo_.cwiseMin(v);
+    body_local_hi_ = body_local_hi_.cwiseMax(v);
+  }
+  for (std::size_t t = 0; t < tri_.size(); ++t) {
+    const Vec3& a = vert_[tri_[t][0]];
+    const Vec3 n = (vert_[tri_[t][1]] - a).cross(vert_[tri_[t][2]] - a);
+    const double len = n.norm();
+    tri_normal_[t] = len > 0.0 ? Vec3(n / len) : Vec3::Zero();
+  }
+  // Static grid in the mesh frame: each cell lists the triangles within r_max of it.
+  const double inflate = std::max(r_max_, 1e-4);
+  bcell_ = std::max(2.0 * inflate, 1e-3);
+  bgrid_lo_ = body_local_lo_ - Vec3::Constant(inflate);
+  const Vec3 ext = body_local_hi_ - body_local_lo_ + Vec3::Constant(2.0 * inflate);
+  bnx_ = std::max(1, int(std::ceil(ext.x() / bcell_)));
+  bny_ = std::max(1, int(std::ceil(ext.y() / bcell_)));
+  bnz_ = std::max(1, int(std::ceil(ext.z() / bcell_)));
+  const std::size_t ncell = std::size_t(bnx_) * bny_ * bnz_;
+  std::vector<std::vector<int>> lists(ncell);
+  auto clampi = [](int v, int n) { return std::min(std::max(v, 0), n - 1); };
+  for (std::size_t t = 0; t < tri_.size(); ++t) {
+    Vec3 lo = vert_[tri_[t][0]], hi = lo;
+    for (int k = 1; k < 3; ++k) {
+      lo = lo.cwiseMin(vert_[tri_[t][k]]);
+      hi = hi.cwiseMax(vert_[tri_[t][k]]);
+    }
+    lo -= Vec3::Constant(inflate) + bgrid_lo_;
+    hi += Vec3::Constant(inflate) - bgrid_lo_;
+    const int x0 = clampi(int(std::floor(lo.x() / bcell_)), bnx_);
+    const int x1 = clampi(int(std::floor(hi.x() / bcell_)), bnx_);
+    const int y0 = clampi(int(std::floor(lo.y() / bcell_)), bny_);
+    const int y1 = clampi(int(std::floor(hi.y() / bcell_)), bny_);
+    const int z0 = clampi(int(std::floor(lo.z() / bcell_)), bnz_);
+    const int z1 = clampi(int(std::floor(hi.z() / bcell_)), bnz_);
+    for (int cz = z0; cz <= z1; ++cz)
+      for (int cy = y0; cy <= y1; ++cy)
+        for (int cx = x0; cx <= x1; ++cx)
+          lists[(std::size_t(cz) * bny_ + cy) * bnx_ + cx].push_back(int(t));
+  }
+  bcell_start_.assign(ncell + 1, 0);
+  bcell_tris_.clear();
+  for (std::size_t c = 0; c < ncell; ++c) {
+    bcell_tris_.insert(bcell_tris_.end(), lists[c].begin(), lists[c].end());
+    bcell_start_[c + 1] = int(bcell_tris_.size());
+  }
+  candidates_.reserve(size());
+  cand_out_.reserve(6 * size());
+  cand_touch_.reserve(size());
+  std::fill(body_hist_.begin(), body_hist_.end(), 0.0f);
+  update_body_bounds();
+}
+
+void DemWorld::clear_body() {
+  vert_.clear(); tri_.clear(); tri_normal_.clear();
+  bcell_start_.clear(); bcell_tris_.clear();
+  body_wrench_ = Wrench{};
+  body_contacts_ = 0;
+}
+
+void DemWorld::set_body_state(const BodyState& state) {
+  body_ = state;
+  update_body_bounds();
+}
+
+void DemWorld::update_body_bounds() {
+  if (tri_.empty()) return;
+  body_world_lo_ = Vec3::Constant(1e30);
+  body_world_hi_ = Vec3::Constant(-1e30);
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 corner((c & 1) ? body_local_hi_.x() : body_local_lo_.x(),
+                      (c & 2) ? body_local_hi_.y() : body_local_lo_.y(),
+                      (c & 4) ? body_local_hi_.z() : body_local_lo_.z());
+    const Vec3 w = body_.pose * corner;
+    body_world_lo_ = body_world_lo_.cwiseMin(w);
+    body_world_hi_ = body_world_hi_.cwiseMax(w);
+  }
+}
+
+bool DemWorld::near_body(std::size_t i) const {
+  if (tri_.empty()) return false;
+  const double m = r_[i] + (set_.wake_margin_m > 0.0 ? set_.wake_margin_m : 3.0 * r_max_);
+  return x_[i] > body_world_lo_.x() - m && x_[i] < body_world_hi_.x() + m &&
+         y_[i] > body_world_lo_.y() - m && y_[i] < body_world_hi_.y() + m &&
+         z_[i] > body_world_lo_.z() - m && z_[i] < body_world_hi_.z() + m;
+}
+
+// ---- neighbour list -------------------------------------------------------------------
+
+void DemWorld::cell_of(double x, double y, double z, int& cx, int& cy, int& cz) const {
+  cx = std::min(std::max(int((x - box_.x_min) / cell_), 0), gx_ - 1);
+  cy = std::min(std::max(int((y - box_.y_min) / cell_), 0), gy_ - 1);
+  cz = std::min(std::max(int((z - box_.z_floor) / cell_), 0), gz_ - 1);
+}
+
+bool DemWorld::list_needs_rebuild() const {
+  if (!list_valid_) return true;
+  const double lim = 0.25 * skin_ * skin_;  // (skin/2)²
+  const int na = int(awake_list_.size());
+  int over = 0;
+#pragma omp parallel for schedule(static) reduction(max : over)
+  for (int k = 0; k < na; ++k) {
+    const int i = awake_list_[k];
+    const double dx = x_[i] - x0_[i], dy = y_[i] - y0_[i], dz = z_[i] - z0_[i];
+    if (dx * dx + dy * dy + dz * dz > lim) over = 1;
+  }
+  return over != 0;
+}
+
+void DemWorld::build_neighbour_list() {
+  const int n = int(size());
+  skin_ = set_.skin_m > 0.0 ? set_.skin_m : 0.4 * r_max_;
+  cell_ = 2.0 * r_max_ + skin_;
+  gx_ = std::max(1, int((box_.x_max - box_.x_min) / cell_));
+  gy_ = std::max(1, int((box_.y_max - box_.y_min) / cell_));
+  gz_ = std::max(1, int((box_.z_ceiling - box_.z_floor) / cell_));
+  // Cells at least cell_ wide: the 27-cell stencil covers the cut-off.
+  const double cx_w = (box_.x_max - box_.x_min) / gx_;
+  const double cy_w = (box_.y_max - box_.y_min) / gy_;
+  const double cz_w = (box_.z_ceiling - box_.z_floor) / gz_;
+  cell_ = std::min({cx_w, cy_w, cz_w});
+  const std::size_t ncell = std::size_t(gx_) * gy_ * gz_;
+
+  // Counting sort of particles into cells.
+  particle_cell_.resize(n);
+  cell_start_.assign(ncell + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    int a, b, c;
+    cell_of(x_[i], y_[i], z_[i], a, b, c);
+    particle_cell_[i] = (c * gy_ + b) * gx_ + a;
+    ++cell_start_[particle_cell_[i] + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_items_.resize(n);
+  {
+    std::vector<int>& fill = row_count_;  // reused scratch
+    fill.assign(cell_start_.begin(), cell_start_.end() - 1);
+    for (int i = 0; i < n; ++i) cell_items_[fill[particle_cell_[i]]++] = i;
+  }
+
+  // Keep the old list for history carry-over.
+  old_row_start_.swap(row_start_);
+  old_pair_j_.swap(pair_j_);
+  old_hist_.swap(hist_);
+  const bool have_old = int(old_row_start_.size()) == n + 1;
+
+  row_count_.assign(n + 1, 0);
+  auto visit = [&](int i, auto&& on_pair) {
+    const int ci = particle_cell_[i];
+    const int a = ci % gx_, b = (ci / gx_) % gy_, c = ci / (gx_ * gy_);
+    for (int dc = -1; dc <= 1; ++dc) {
+      const int cc = c + dc;
+      if (cc < 0 || cc >= gz_) continue;
+      for (int db = -1; db <= 1; ++db) {
+        const int bb = b + db;
+        if (bb < 0 || bb >= gy_) continue;
+        for (int da = -1; da <= 1; ++da) {
+          const int aa = a + da;
+          if (aa < 0 || aa >= gx_) continue;
+          const int cell = (cc * gy_ + bb) * gx_ + aa;
+          for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+            const int j = cell_items_[k];
+            if (j <= i) continue;
+            const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
+            const double cut = r_[i] + r_[j] + skin_;
+            if (dx * dx + dy * dy + dz * dz < cut * cut) on_pair(j);
+          }
+        }
+      }
+    }
+  };
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < n; ++i) {
+    int count = 0;
+    visit(i, [&](int) { ++count; });
+    row_count_[i + 1] = count;
+  }
+  row_start_.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i) row_start_[i + 1] = row_start_[i] + row_count_[i + 1];
+  const int npairs = row_start_[n];
+  pair_j_.resize(npairs);
+  pair_i_.resize(npairs);
+  hist_.assign(std::size_t(npairs) * kHist, 0.0f);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int i = 0; i < n; ++i) {
+    int w = row_start_[i];
+    visit(i, [&](int j) { pair_j_[w++] = j; });
+    // Rows sorted by j (insertion sort: rows are short).
+    for (int a = row_start_[i] + 1; a < row_start_[i + 1]; ++a) {
+      const int v = pair_j_[a];
+      int b = a - 1;
+      while (b >= row_start_[i] && pair_j_[b] > v) { pair_j_[b + 1] = pair_j_[b]; --b; }
+      pair_j_[b + 1] = v;
+    }
+    for (int p = row_start_[i]; p < row_start_[i + 1]; ++p) pair_i_[p] = i;
+    if (have_old) {  // merge with the old sorted row to carry the history over
+      int q = old_row_start_[i];
+      const int qe = old_row_start_[i + 1];
+      for (int p = row_start_[i]; p < row_start_[i + 1]; ++p) {
+        while (q < qe && old_pair_j_[q] < pair_j_[p]) ++q;
+        if (q < qe && old_pair_j_[q] == pair_j_[p]) {
+          std::memcpy(&hist_[std::size_t(p) * kHist], &old_hist_[std::size_t(q) * kHist],
+                      sizeof(float) * kHist);
+        }
+      }
+    }
+    x0_[i] = x_[i]; y0_[i] = y_[i]; z0_[i] = z_[i];
+  }
+  // Transpose (serial, pair order): the pairs in which each particle is the second.
+  col_start_.assign(n + 1, 0);
+  for (int p = 0; p < npairs; ++p) ++col_start_[pair_j_[p] + 1];
+  for (int i = 0; i < n; ++i) col_start_[i + 1] += col_start_[i];
+  col_pair_.resize(npairs);
+  row_count_.assign(col_start_.begin(), col_start_.end() - 1);
+  for (int p = 0; p < npairs; ++p) col_pair_[row_count_[pair_j_[p]]++] = p;
+
+  pf_.assign(std::size_t(npairs) * 3, 0.0);
+  pti_.assign(std::size_t(npairs) * 3, 0.0);
+  ptj_.assign(std::size_t(npairs) * 3, 0.0);
+  list_valid_ = true;
+  active_dirty_ = true;
+  ++timers_.list_builds;
+}
+
+void DemWorld::rebuild_active_pairs() {
+  active_pairs_.clear();
+  const int npairs = int(pair_j_.size());
+  if (!set_.sleep) {
+    active_pairs_.resize(npairs);
+    for (int p = 0; p < npairs; ++p) active_pairs_[p] = p;
+  } else {
+    for (int p = 0; p < npairs; ++p)
+      if (awake_[pair_i_[p]] || awake_[pair_j_[p]]) active_pairs_.push_back(p);
+  }
+  awake_list_.clear();
+  for (std::size_t i = 0; i < size(); ++i) if (awake_[i]) awake_list_.push_back(int(i));
+  active_dirty_ = false;
+}
+
+// ---- forces -------------------------------------------------------------------------
+
+void DemWorld::pair_forces(double dt) {
+  const int na = int(active_pairs_.size());
+  const ContactLaw law = pair_law_;
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < na; ++k) {
+    const int p = active_pairs_[k];
+    const int i = pair_i_[p], j = pair_j_[p];
+    double* f = &pf_[3 * std::size_t(p)];
+    double* ti = &pti_[3 * std::size_t(p)];
+    double* tj = &ptj_[3 * std::size_t(p)];
+    float* h = &hist_[std::size_t(p) * kHist];
+    const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
+    const double rs = r_[i] + r_[j];
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    if (d2 >= rs * rs || d2 == 0.0) {
+      for (int c = 0; c < 3; ++c) { f[c] = 0.0; ti[c] = 0.0; tj[c] = 0.0; }
+      for (int c = 0; c < kHist; ++c) h[c] = 0.0f;
+      continue;
+    }
+    const double d = std::sqrt(d2);
+    const double n[3] = {dx / d, dy / d, dz / d};
+    const double delta = rs - d;
+    const double reff = r_[i] * r_[j] / rs;
+    const double meff = 1.0 / (inv_m_[i] + inv_m_[j]);
+    const double wsum[3] = {r_[i] * wx_[i] + r_[j] * wx_[j], r_[i] * wy_[i] + r_[j] * wy_[j],
+                            r_[i] * wz_[i] + r_[j] * wz_[j]};
+    double wxn[3];
+    cross(wsum, n, wxn);
+    const double vr[3] = {vx_[i] - vx_[j] - wxn[0], vy_[i] - vy_[j] - wxn[1],
+                          vz_[i] - vz_[j] - wxn[2]};
+    double kn = 0.0;
+    const double fn = hertz_mindlin_force(law, reff, meff, delta, n, vr, h, dt, f, &kn);
+    double nxf[3];
+    cross(n, f, nxf);
+    const double wrel[3] = {wx_[i] - wx_[j], wy_[i] - wy_[j], wz_[i] - wz_[j]};
+    double mr[3];
+    rolling_torque(law, reff, fn, kn, n, wrel, h + 3, dt, mr);
+    for (int c = 0; c < 3; ++c) {
+      ti[c] = -r_[i] * nxf[c] + mr[c];
+      tj[c] = -r_[j] * nxf[c] - mr[c];
+    }
+  }
+}
+
+void DemWorld::wall_forces(double dt) {
+  const int na = int(awake_list_.size());
+  const ContactLaw law = wall_law_;
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < na; ++k) {
+    const int i = awake_list_[k];
+    const double r = r_[i];
+    // Distance from each wall along its inward normal.
+    const double dist[kWalls] = {z_[i] - box_.z_floor, x_[i] - box_.x_min, box_.x_max - x_[i],
+                                 y_[i] - box_.y_min, box_.y_max - y_[i]};
+    static constexpr double normals[kWalls][3] = {
+        {0, 0, 1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
+    for (int w = 0; w < kWalls; ++w) {
+      float* h = &wall_hist_[(std::size_t(i) * kWalls + w) * kHist];
+      if (dist[w] >= r) {
+        for (int c = 0; c < kHist; ++c) h[c] = 0.0f;
+        continue;
+      }
+      const double* n = normals[w];
+      const double delta = r - dist[w];
+      const double rw[3] = {r * wx_[i], r * wy_[i], r * wz_[i]};
+      double wxn[3];
+      cross(rw, n, wxn);
+      const double vr[3] = {vx_[i] - wxn[0], vy_[i] - wxn[1], vz_[i] - wxn[2]};
+      double f[3], kn = 0.0;
+      const double fn =
+          hertz_mindlin_force(law, r, 1.0 / inv_m_[i], delta, n, vr, h, dt, f, &kn);
+      double nxf[3];
+      cross(n, f, nxf);
+      const double wrel[3] = {wx_[i], wy_[i], wz_[i]};
+      double mr[3];
+      rolling_torque(law, r, fn, kn, n, wrel, h + 3, dt, mr);
+      fx_[i] += f[0]; fy_[i] += f[1]; fz_[i] += f[2];
+      tx_[i] += -r * nxf[0] + mr[0];
+      ty_[i] += -r * nxf[1] + mr[1];
+      tz_[i] += -r * nxf[2] + mr[2];
+    }
+  }
+}
+
+void DemWorld::body_forces(double dt) {
+  body_wrench_ = Wrench{};
+  body_contacts_ = 0;
+  if (tri_.empty()) return;
+  // Candidates: awake particles within r of the body's world box (index order).
+  candidates_.clear();
+  for (int i : awake_list_) {
+    const double r = r_[i];
+    if (x_[i] > body_world_lo_.x() - r && x_[i] < body_world_hi_.x() + r &&
+        y_[i] > body_world_lo_.y() - r && y_[i] < body_world_hi_.y() + r &&
+        z_[i] > body_world_lo_.z() - r && z_[i] < body_world_hi_.z() + r)
+      candidates_.push_back(i);
+  }
+  const int nc = int(candidates_.size());
+  cand_out_.assign(std::size_t(nc) * 6, 0.0);
+  cand_touch_.assign(nc, 0);
+  const Mat3 rot = body_.pose.linear();
+  const Vec3 org = body_.pose.translation();
+  const Vec3 vb = body_.linear_velocity_mps, wb = body_.angular_velocity_radps;
+  const ContactLaw law = wall_law_;
+#pragma omp parallel for schedule(dynamic, 16)
+  for (int k = 0; k < nc; ++k) {
+    const int i = candidates_[k];
+    const double r = r_[i];
+    const Vec3 pw(x_[i], y_[i], z_[i]);
+    const Vec3 pl = rot.transpose() * (pw - org);
+    const Vec3 g = (pl - bgrid_lo_) / bcell_;
+    const int cx = int(std::floor(g.x())), cy = int(std::floor(g.y())), cz = int(std::floor(g.z()));
+    if (cx < 0 || cy < 0 || cz < 0 || cx >= bnx_ || cy >= bny_ || cz >= bnz_) {
+      body_hist_[3 * std::size_t(i)] = body_hist_[3 * std::size_t(i) + 1] =
+          body_hist_[3 * std::size_t(i) + 2] = 0.0f;
+      continue;
+    }
+    const int cell = (cz * bny_ + cy) * bnx_ + cx;
+    // Distinct contacts (closest points shared by neighbouring triangles are merged).
+    constexpr int kMax = 8;
+    Vec3 q_list[kMax];
+    double depth[kMax];
+    int nq = 0;
+    for (int a = bcell_start_[cell]; a < bcell_start_[cell + 1]; ++a) {
+      const int t = bcell_tris_[a];
+      const Vec3 q = closest_point_on_triangle(pl, vert_[tri_[t][0]], vert_[tri_[t][1]],
+                                               vert_[tri_[t][2]]);
+      const Vec3 dq = pl - q;
+      const double d2 = dq.squaredNorm();
+      if (d2 >= r * r) continue;
+      if (dq.dot(tri_normal_[t]) < 0.0) continue;  // centre behind this face
+      bool dup = false;
+      for (int b = 0; b < nq; ++b)
+        if ((q_list[b] - q).squaredNorm() < 1e-12 * r * r) { dup = true; break; }
+      if (dup || nq == kMax) continue;
+      q_list[nq] = q;
+      depth[nq] = r - std::sqrt(d2);
+      ++nq;
+    }
+    float* h = &body_hist_[3 * std::size_t(i)];
+    if (nq == 0) { h[0] = h[1] = h[2] = 0.0f; continue; }
+    int deepest = 0;
+    for (int b = 1; b < nq; ++b) if (depth[b] > depth[deepest]) deepest = b;
+    const double m = 1.0 / inv_m_[i];
+    double* out = &cand_out_[6 * std::size_t(k)];
+    for (int b = 0; b < nq; ++b) {
+      const Vec3 qw = rot * q_list[b] + org;
+      Vec3 nw = pw - qw;
+      const double dn = nw.norm();
+      nw = dn > 0.0 ? Vec3(nw / dn) : Vec3(rot.col(2));
+      const double n[3] = {nw.x(), nw.y(), nw.z()};
+      // Particle surface velocity at the contact minus the body's velocity there.
+      const Vec3 wp(wx_[i], wy_[i], wz_[i]);
+      const Vec3 vp = Vec3(vx_[i], vy_[i], vz_[i]) - r * wp.cross(nw);
+      const Vec3 vbody = vb + wb.cross(qw - org);
+      const double vr[3] = {vp.x() - vbody.x(), vp.y() - vbody.y(), vp.z() - vbody.z()};
+      float scratch[3] = {0.0f, 0.0f, 0.0f};  // secondary contacts: no history
+      double f[3];
+      hertz_mindlin_force(law, r, m, depth[b], n, vr, b == deepest ? h : scratch, dt, f);
+      const Vec3 fv(f[0], f[1], f[2]);
+      const Vec3 tp = (-r * nw).cross(fv);
+      // Written by this particle only: no race.
+      fx_[i] += f[0]; fy_[i] += f[1]; fz_[i] += f[2];
+      tx_[i] += tp.x(); ty_[i] += tp.y(); tz_[i] += tp.z();
+      const Vec3 tb = (qw - org).cross(-fv);
+      for (int c = 0; c < 3; ++c) { out[c] -= f[c]; out[3 + c] += tb[c]; }
+    }
+    cand_touch_[k] = 1;
+  }
+  // Fixed-order reduction of the body wrench.
+  for (int k = 0; k < nc; ++k) {
+    if (!cand_touch_[k]) continue;
+    const double* out = &cand_out_[6 * std::size_t(k)];
+    body_wrench_.force_n += Vec3(out[0], out[1], out[2]);
+    body_wrench_.torque_nm += Vec3(out[3], out[4], out[5]);
+    ++body_contacts_;
+  }
+}
+
+void DemWorld::gather() {
+  const int na = int(awake_list_.size());
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < na; ++k) {
+    const int i = awake_list_[k];
+    double f[3] = {0, 0, 0}, t[3] = {0, 0, 0};
+    for (int p = row_start_[i]; p < row_start_[i + 1]; ++p) {
+      for (int c = 0; c < 3; ++c) {
+        f[c] += pf_[3 * std::size_t(p) + c];
+        t[c] += pti_[3 * std::size_t(p) + c];
+      }
+    }
+    for (int a = col_start_[i]; a < col_start_[i + 1]; ++a) {
+      const int p = col_pair_[a];
+      for (int c = 0; c < 3; ++c) {
+        f[c] -= pf_[3 * std::size_t(p) + c];
+        t[c] += ptj_[3 * std::size_t(p) + c];
+      }
+    }
+    fx_[i] = f[0]; fy_[i] = f[1]; fz_[i] = f[2];
+    tx_[i] = t[0]; ty_[i] = t[1]; tz_[i] = t[2];
+  }
+}
+
+void DemWorld::compute_forces(double dt) {
+  auto t0 = Clock::now();
+  if (list_needs_rebuild()) build_neighbour_list();
+  if (active_dirty_) rebuild_active_pairs();
+  timers_.neighbours_s += since(t0);
+  t0 = Clock::now();
+  pair_forces(dt);
+  timers_.pairs_s += since(t0);
+  t0 = Clock::now();
+  gather();  // sets f, t from the pairs; walls and body add to them
+  wall_forces(dt);
+  body_forces(dt);
+  timers_.walls_body_s += since(t0);
+  forces_valid_ = true;
+}
+
+// ---- integration --------------------------------------------------------------------
+
+void DemWorld::kick_drift(double dt) {
+  const int na = int(awake_list_.size());
+  const double h = 0.5 * dt;
+  const Vec3 g = set_.gravity_mps2;
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < na; ++k) {
+    const int i = awake_list_[k];
+    vx_[i] += h * (fx_[i] * inv_m_[i] + g.x());
+    vy_[i] += h * (fy_[i] * inv_m_[i] + g.y());
+    vz_[i] += h * (fz_[i] * inv_m_[i] + g.z());
+    wx_[i] += h * tx_[i] * inv_i_[i];
+    wy_[i] += h * ty_[i] * inv_i_[i];
+    wz_[i] += h * tz_[i] * inv_i_[i];
+    x_[i] += dt * vx_[i];
+    y_[i] += dt * vy_[i];
+    z_[i] += dt * vz_[i];
+  }
+}
+
+void DemWorld::kick(double dt) {
+  const int na = int(awake_list_.size());
+  const double h = 0.5 * dt;
+  const Vec3 g = set_.gravity_mps2;
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < na; ++k) {
+    const int i = awake_list_[k];
+    vx_[i] += h * (fx_[i] * inv_m_[i] + g.x());
+    vy_[i] += h * (fy_[i] * inv_m_[i] + g.y());
+    vz_[i] += h * (fz_[i] * inv_m_[i] + g.z());
+    wx_[i] += h * tx_[i] * inv_i_[i];
+    wy_[i] += h * ty_[i] * inv_i_[i];
+    wz_[i] += h * tz_[i] * inv_i_[i];
+  }
+}
+
+void DemWorld::bookkeeping(double dt) {
+  const int n = int(size());
+  const int interval = std::max(1, set_.bookkeeping_interval);
+  const double vs2 = set_.sleep_speed_mps * set_.sleep_speed_mps;
+  const double vw2 = set_.wake_speed_mps * set_.wake_speed_mps;
+  const int quiet_needed = int(std::ceil(set_.sleep_time_s / dt));
+  int changed = 0;
+#pragma omp parallel for schedule(static) reduction(+ : changed)
+  for (int i = 0; i < n; ++i) {
+    char next = awake_[i];
+    if (awake_[i]) {
+      const double v2 = vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i];
+      const double w2 = (wx_[i] * wx_[i] + wy_[i] * wy_[i] + wz_[i] * wz_[i]) * r_[i] * r_[i];
+      if (v2 < vs2 && w2 < vs2) quiet_steps_[i] += interval;
+      else quiet_steps_[i] = 0;
+      if (quiet_steps_[i] >= quiet_needed && !near_body(i)) next = 0;
+    } else {
+      bool wake = near_body(i);
+      auto check = [&](int j) {
+        if (!awake_[j]) return;
+        const double v2 = vx_[j] * vx_[j] + vy_[j] * vy_[j] + vz_[j] * vz_[j];
+        if (v2 <= vw2) return;
+        const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
+        const double rs = r_[i] + r_[j];
+        if (dx * dx + dy * dy + dz * dz < rs * rs) wake = true;
+      };
+      for (int p = row_start_[i]; p < row_start_[i + 1] && !wake; ++p) check(pair_j_[p]);
+      for (int a = col_start_[i]; a < col_start_[i + 1] && !wake; ++a)
+        check(pair_i_[col_pair_[a]]);
+      if (wake) { next = 1; quiet_steps_[i] = 0; }
+    }
+    awake_next_[i] = next;
+    if (next != awake_[i]) ++changed;
+  }
+  if (changed == 0) return;
+  for (int i = 0; i < n; ++i) {
+    if (awake_[i] && !awake_next_[i]) {
+      vx_[i] = vy_[i] = vz_[i] = wx_[i] = wy_[i] = wz_[i] = 0.0;
+      fx_[i] = fy_[i] = fz_[i] = tx_[i] = ty_[i] = tz_[i] = 0.0;
+    }
+    awake_[i] = awake_next_[i];
+  }
+  active_dirty_ = true;
+}
+
+void DemWorld::step(double dt) {
+  if (!forces_valid_) compute_forces(dt);
+  auto t0 = Clock::now();
+  kick_drift(dt);
+  timers_.gather_integrate_s += since(t0);
+  compute_forces(dt);
+  t0 = Clock::now();
+  kick(dt);
+  timers_.gather_integrate_s += since(t0);
+  // The body moves with its velocity (pose advanced for the next step).
+  if (!tri_.empty()) {
+    const Vec3 w = body_.angular_velocity_radps;
+    const double wn = w.norm();
+    Eigen::Isometry3d next = body_.pose;
+    next.translation() += body_.linear_velocity_mps * dt;
+    if (wn > 0.0) next.linear() = Eigen::AngleAxisd(wn * dt, w / wn).toRotationMatrix() * next.linear();
+    body_.pose = next;
+    update_body_bounds();
+  }
+  ++timers_.steps;
+  if (set_.sleep && timers_.steps % std::max(1, set_.bookkeeping_interval) == 0 && list_valid_) {
+    t0 = Clock::now();
+    bookkeeping(dt);
+    if (active_dirty_) rebuild_active_pairs();
+    timers_.bookkeeping_s += since(t0);
+  }
+}
+
+// ---- queries ------------------------------------------------------------------------
+
+double DemWorld::kinetic_energy_j() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < size(); ++i) {
+    const double m = 1.0 / inv_m_[i], in = 1.0 / inv_i_[i];
+    e += 0.5 * m * (vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i]) +
+         0.5 * in * (wx_[i] * wx_[i] + wy_[i] * wy_[i] + wz_[i] * wz_[i]);
+  }
+  return e;
+}
+
+double DemWorld::potential_energy_j() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < size(); ++i)
+    e -= (1.0 / inv_m_[i]) * set_.gravity_mps2.dot(position(i));
+  return e;
+}
+
+double DemWorld::elastic_energy_j() const {
+  double e = 0.0;
+  for (std::size_t p = 0; p < pair_j_.size(); ++p) {
+    const int i = pair_i_[p], j = pair_j_[p];
+    const double d = (position(i) - position(j)).norm();
+    const double delta = r_[i] + r_[j] - d;
+    if (delta > 0.0)
+      e += hertz_elastic_energy(pair_law_, r_[i] * r_[j] / (r_[i] + r_[j]), delta);
+  }
+  for (std::size_t i = 0; i < size(); ++i) {
+    const double dist[kWalls] = {z_[i] - box_.z_floor, x_[i] - box_.x_min, box_.x_max - x_[i],
+                                 y_[i] - box_.y_min, box_.y_max - y_[i]};
+    for (double dw : dist)
+      if (dw < r_[i]) e += hertz_elastic_energy(wall_law_, r_[i], r_[i] - dw);
+  }
+  return e;
+}
+
+double DemWorld::max_speed_mps() const {
+  double v2 = 0.0;
+  for (std::size_t i = 0; i < size(); ++i)
+    v2 = std::max(v2, vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i]);
+  return std::sqrt(v2);
+}
+
+int DemWorld::contact_count() const {
+  int c = 0;
+  for (std::size_t p = 0; p < pair_j_.size(); ++p) {
+    const int i = pair_i_[p], j = pair_j_[p];
+    const double rs = r_[i] + r_[j];
+    if ((position(i) - position(j)).squaredNorm() < rs * rs) ++c;
+  }
+  return c;
+}
+
+bool DemWorld::finite() const {
+  for (std::size_t i = 0; i < size(); ++i)
+    if (!std::isfinite(x_[i] + y_[i] + z_[i] + vx_[i] + vy_[i] + vz_[i])) return false;
+  return true;
+}
+
+std::uint64_t DemWorld::state_hash() const {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    for (int k = 0; k < 8; ++k) {
+      h ^= (b >> (8 * k)) & 0xffu;
+      h *= 1099511628211ull;
+    }
+  };
+  for (std::size_t i = 0; i < size(); ++i) {
+    mix(x_[i]); mix(y_[i]); mix(z_[i]); mix(vx_[i]); mix(vy_[i]); mix(vz_[i]);
+    mix(wx_[i]); mix(wy_[i]); mix(wz_[i]);
+  }
+  return h;
+}
+
+void DemWorld::wake_all() {
+  std::fill(awake_.begin(), awake_.end(), char(1));
+  std::fill(quiet_steps_.begin(), quiet_steps_.end(), 0);
+  active_dirty_ = true;
+  rebuild_active_pairs();
+}
+
+void DemWorld::sleep_all() {
+  std::fill(awake_.begin(), awake_.end(), char(0));
+  for (auto* a : {&vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_, &ty_, &tz_})
+    std::fill(a->begin(), a->end(), 0.0);
+  active_dirty_ = true;
+  rebuild_active_pairs();
+}
+
+void DemWorld::translate(const Vec3& d) {
+  for (std::size_t i = 0; i < size(); ++i) {
+    x_[i] += d.x(); y_[i] += d.y(); z_[i] += d.z();
+    x0_[i] += d.x(); y0_[i] += d.y(); z0_[i] += d.z();
+  }
+  box_.x_min += d.x(); box_.x_max += d.x();
+  box_.y_min += d.y(); box_.y_max += d.y();
+  box_.z_floor += d.z(); box_.z_ceiling += d.z();
+}
+
+void DemWorld::remove_where(const std::vector<char>& remove) {
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < size(); ++i) {
+    if (remove[i]) continue;
+    for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_,
+                    &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
+      (*a)[w] = (*a)[i];
+    awake_[w] = awake_[i];
+    quiet_steps_[w] = quiet_steps_[i];
+    for (int c = 0; c < kWalls * kHist; ++c)
+      wall_hist_[w * kWalls * kHist + c] = wall_hist_[i * kWalls * kHist + c];
+    ++w;
+  }
+  for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_,
+                  &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
+    a->resize(w);
+  awake_.resize(w);
+  awake_next_.assign(w, 1);
+  quiet_steps_.resize(w);
+  wall_hist_.resize(w * kWalls * kHist);
+  body_hist_.assign(3 * w, 0.0f);
+  r_max_ = 0.0; r_min_ = 1e30;
+  for (double r : r_) { r_max_ = std::max(r_max_, r); r_min_ = std::min(r_min_, r); }
+  old_row_start_.clear();
+  clear_pairs();
+}
+
+void DemWorld::sort_spatially() {
+  const int n = int(size());
+  if (n == 0) return;
+  if (!list_valid_) build_neighbour_list();
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return particle_cell_[a] < particle_cell_[b]; });
+  auto permute = [&](auto& v, int width) {
+    auto copy = v;
+    for (int k = 0; k < n; ++k)
+      for (int c = 0; c < width; ++c) v[std::size_t(k) * width + c] = copy[std::size_t(order[k]) * width + c];
+  };
+  for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_,
+                  &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
+    permute(*a, 1);
+  permute(awake_, 1);
+  permute(quiet_steps_, 1);
+  permute(wall_hist_, kWalls * kHist);
+  permute(body_hist_, 3);
+  old_row_start_.clear();
+  clear_pairs();
+}
+
+// ---- state I/O ----------------------------------------------------------------------
+
+namespace {
+template <typename T>
+void put(std::ostream& o, const std::vector<T>& v) {
+  const std::uint64_t n = v.size();
+  o.write(reinterpret_cast<const char*>(&n), sizeof n);
+  o.write(reinterpret_cast<const char*>(v.data()), std::streamsize(n * sizeof(T)));
+}
+template <typename T>
+void get(std::istream& in, std::vector<T>& v, std::uint64_t expect) {
+  std::uint64_t n = 0;
+  in.read(reinterpret_cast<char*>(&n), sizeof n);
+  if (!in || n != expect) throw std::runtime_error("gravel state: bad array length");
+  v.resize(n);
+  in.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T)));
+  if (!in) throw std::runtime_error("gravel state: truncated");
+}
+}  // namespace
+
+void DemWorld::write_state(std::ostream& out) const {
+  const std::uint64_t n = size();
+  out.write(reinterpret_cast<const char*>(&n), sizeof n);
+  for (const auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &r_}) put(out, *a);
+  put(out, awake_);
+  put(out, quiet_steps_);
+  put(out, wall_hist_);
+  const double boxv[6] = {box_.x_min, box_.x_max, box_.y_min, box_.y_max, box_.z_floor,
+                          box_.z_ceiling};
+  out.write(reinterpret_cast<const char*>(boxv), sizeof boxv);
+  // Contact history as a CSR list (valid list only; else empty).
+  const bool have = list_valid_;
+  std::vector<int> rs = have ? row_start_ : std::vector<int>(n + 1, 0);
+  put(out, rs);
+  put(out, have ? pair_j_ : std::vector<int>{});
+  put(out, have ? hist_ : std::vector<float>{});
+}
+
+void DemWorld::read_state(std::istream& in) {
+  std::uint64_t n = 0;
+  in.read(reinterpret_cast<char*>(&n), sizeof n);
+  if (!in || n > (1u << 26)) throw std::runtime_error("gravel state: bad particle count");
+  for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &r_}) get(in, *a, n);
+  get(in, awake_, n);
+  get(in, quiet_steps_, n);
+  get(in, wall_hist_, n * kWalls * kHist);
+  double boxv[6];
+  in.read(reinterpret_cast<char*>(boxv), sizeof boxv);
+  if (!in) throw std::runtime_error("gravel state: truncated box");
+  box_ = DemBox{boxv[0], boxv[1], boxv[2], boxv[3], boxv[4], boxv[5]};
+  std::vector<int> rs, pj;
+  std::vector<float> hs;
+  get(in, rs, n + 1);
+  std::uint64_t np = 0;
+  {
+    const auto pos = in.tellg();
+    in.read(reinterpret_cast<char*>(&np), sizeof np);
+    in.seekg(pos);
+  }
+  if (rs[n] < 0 || std::uint64_t(rs[n]) != np) throw std::runtime_error("gravel state: bad pairs");
+  get(in, pj, np);
+  get(in, hs, np * kHist);
+  for (double r : r_)
+    if (!(r > 0.0)) throw std::runtime_error("gravel state: bad radius");
+  for (int v : pj)
+    if (v < 0 || std::uint64_t(v) >= n) throw std::runtime_error("gravel state: bad pair index");
+  r_max_ = 0.0; r_min_ = 1e30;
+  inv_m_.resize(n); inv_i_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = r_[i];
+    const double m = mat_.density_kg_per_m3 * 4.0 / 3.0 * kPi * r * r * r;
+    inv_m_[i] = 1.0 / m;
+    inv_i_[i] = 1.0 / (0.4 * m * r * r);
+    r_max_ = std::max(r_max_, r); r_min_ = std::min(r_min_, r);
+  }
+  for (auto* a : {&fx_, &fy_, &fz_, &tx_, &ty_, &tz_}) a->assign(n, 0.0);
+  x0_ = x_; y0_ = y_; z0_ = z_;
+  awake_next_ = awake_;
+  body_hist_.assign(3 * n, 0.0f);
+  clear_pairs();
+  // The loaded list seeds the history carry-over of the first build.
+  row_start_ = rs; pair_j_ = pj; hist_ = hs;
+  build_neighbour_list();
+  rebuild_active_pairs();
+}
+
+}  // namespace tarsus::gravel

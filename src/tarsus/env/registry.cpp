@@ -1,0 +1,53 @@
+#include "tarsus/env/registry.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <utility>
+
+#include "tarsus/core/error.hpp"
+#include "tarsus/env/soil/scm_terrain.hpp"
+
+namespace tarsus {
+
+namespace {
+
+using Factory = std::function<std::unique_ptr<Environment>(const EnvironmentOptions&)>;
+
+std::unique_ptr<Environment> make_soil(const EnvironmentOptions& o) {
+  soil::SoilParams params =
+      o.material.empty() ? soil::soil_preset("dry-sand")
+                         : soil::resolve_soil(o.material, o.material_source);
+  soil::ScmGridOptions grid;
+  grid.spacing_m = o.grid_spacing_m;
+  grid.size_x_m = o.container_x_m;
+  grid.size_y_m = o.container_y_m;
+  grid.depth_m = o.container_depth_m;
+  return std::make_unique<soil::ScmTerrain>(std::move(params), grid);
+}
+
+const std::vector<std::pair<std::string, Factory>>& factories() {
+  static const std::vector<std::pair<std::string, Factory>> all = {
+      {"soil", make_soil},
+  };
+  return all;
+}
+
+}  // namespace
+
+std::vector<std::string> environment_names() {
+  std::vector<std::string> names;
+  for (const auto& [n, f] : factories()) names.push_back(n);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::unique_ptr<Environment> make_environment(const std::string& name,
+                                              const EnvironmentOptions& opts) {
+  for (const auto& [n, f] : factories())
+    if (n == name) return f(opts);
+  std::string known;
+  for (const auto& n : environment_names()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("--env", "env", "unknown environment '" + name + "'; known: " + known);
+}
+
+}  // namespace tarsus

@@ -1,0 +1,31 @@
+#pragma once
+// Environments by name (STYLE 6): make_environment("soil", opts) → std::unique_ptr.
+// Only real models are registered; unknown names throw InputError listing the known ones.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tarsus/env/environment.hpp"
+
+namespace tarsus {
+
+struct EnvironmentOptions {
+  // Material: a preset name ("dry-sand", see `tarsus probe --help`) or a path to a user
+  // preset TOML file (configs/soil/<name>.toml format). Empty: the model's default preset.
+  std::string material;
+  std::string material_source = "--soil";  // names the flag/file field in error messages
+  double grid_spacing_m = 0.0025;          // terrain grid δ (soil), ≤ 2.5 mm by default
+  double container_x_m = 0.36;             // container, centred on the origin (DESIGN §3)
+  double container_y_m = 0.24;
+  double container_depth_m = 0.07;
+};
+
+// Known environment names, sorted ("soil"; gravel and fluid when they exist).
+std::vector<std::string> environment_names();
+
+// Makes a fresh environment; throws InputError("--env", "env", ...) for an unknown name and
+// InputError for bad options (material file field, value and range).
+std::unique_ptr<Environment> make_environment(const std::string& name,
+                                              const EnvironmentOptions& opts = {});
+
+}  // namespace tarsus
