@@ -53,7 +53,10 @@ const char* type_name(const json& v) {
   }
 }
 
-std::string got(const json& v) { return std::string(type_name(v)) + " (" + show(v) + ")"; }
+std::string got(const json& v) {
+  if (v.is_null()) return "null";
+  return std::string(type_name(v)) + " (" + show(v) + ")";
+}
 
 // Follows the parser's events and knows the path of the element being parsed.
 class PathTracker {
@@ -150,6 +153,14 @@ std::string word_at(const std::string& text, std::size_t i) {
   return text.substr(b, e - b);
 }
 
+// Up to 20 characters from byte index i, stopping at a line end.
+std::string snippet(const std::string& text, std::size_t i) {
+  if (i >= text.size()) return {};
+  std::string s = text.substr(i, 20);
+  const auto eol = s.find_first_of("\r\n");
+  return eol == std::string::npos ? s : s.substr(0, eol);
+}
+
 bool is_non_finite_word(std::string w) {
   while (!w.empty() && (w[0] == '-' || w[0] == '+')) w.erase(0, 1);
   for (char& c : w) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -210,8 +221,8 @@ json parse_text(const std::string& text, const std::string& source) {
     const std::string at = where(text, e.byte);
     if (tracker.root_done()) {
       throw InputError(source, "",
-                       "unexpected content after the end of the JSON value at " + at +
-                           " (trailing garbage: '" + word_at(text, idx).substr(0, 20) + "')");
+                       "trailing garbage after the end of the JSON value at " + at + ": '" +
+                           snippet(text, idx) + "'");
     }
     const std::string w = word_at(text, idx);
     if (is_non_finite_word(w)) {
@@ -225,6 +236,13 @@ json parse_text(const std::string& text, const std::string& source) {
                        "JSON ends early at " + at + " (truncated file?): " + parser_detail(e));
     }
     throw InputError(source, tracker.path(), "JSON syntax error at " + at + ": " + parser_detail(e));
+  } catch (const json::out_of_range& e) {
+    // Number overflow ("1e999"): nlohmann refuses it after lexing, without a position.
+    throw InputError(source, tracker.path(),
+                     std::string(e.what()).substr(std::string(e.what()).find("] ") + 2) +
+                         "; every coordinate must be a finite number in range");
+  } catch (const json::exception& e) {
+    throw InputError(source, tracker.path(), std::string("cannot read JSON: ") + e.what());
   }
 }
 
