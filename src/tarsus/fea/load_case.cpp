@@ -85,7 +85,7 @@ Eigen::VectorXd assemble_loads(const LoadCase& lc, const VoxelMesh& mesh, const 
         best = n;
       }
     }
-    if (best >= 0) add(best, pf.force_n);
+    if (best >= 0 && best_d2 <= 0.25 * h * h) add(best, pf.force_n);
   }
   return f;
 }

@@ -9,7 +9,8 @@
 //    over the face's four nodes;
 //  * a force on the foot: split equally over the nodes of the bottom face (the y = max faces
 //    of the lowest occupied layer's voxels), the peak foot force;
-//  * optional point forces, each on the node nearest its position.
+//  * optional point forces, each on the node nearest its position if that node lies within
+//    half a voxel edge (otherwise the material it acted on has broken off: dropped).
 //
 // The magnitudes per environment come from the environment models (EnvironmentLoads below),
 // never from constants in this module.
