@@ -52,6 +52,7 @@ int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
   quiet_steps_.push_back(0);
   wall_hist_.resize(wall_hist_.size() + kWalls * kHist, 0.0f);
   body_hist_.resize(body_hist_.size() + 3, 0.0f);
+  ex_.resize(ex_.size() + 6, 0.0);
   r_max_ = std::max(r_max_, radius_m);
   r_min_ = std::min(r_min_, radius_m);
   clear_pairs();
@@ -69,6 +70,13 @@ double DemWorld::rayleigh_time_s() const {
   const double g = mat_.youngs_modulus_pa / (2.0 * (1.0 + mat_.poisson_ratio));
   return kPi * r_min_ * std::sqrt(mat_.density_kg_per_m3 / g) /
          (0.1631 * mat_.poisson_ratio + 0.8766);
+}
+
+double DemWorld::contact_time_s(double v) const {
+  const double m = mat_.density_kg_per_m3 * 4.0 / 3.0 * kPi * r_min_ * r_min_ * r_min_;
+  const double meff = 0.5 * m, reff = 0.5 * r_min_;
+  const double es = pair_law_.e_star_pa;
+  return 2.87 * std::pow(meff * meff / (reff * es * es * v), 0.2);
 }
 
 void DemWorld::clear_pairs() {
@@ -191,7 +199,7 @@ bool DemWorld::list_needs_rebuild() const {
   const double lim = 0.25 * skin_ * skin_;  // (skin/2)²
   const int na = int(awake_list_.size());
   int over = 0;
-#pragma omp parallel for schedule(static) reduction(max : over)
+#pragma omp parallel for schedule(static) reduction(max : over) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
     const double dx = x_[i] - x0_[i], dy = y_[i] - y0_[i], dz = z_[i] - z0_[i];
@@ -262,7 +270,7 @@ void DemWorld::build_neighbour_list() {
       }
     }
   };
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if(n >= set_.parallel_min_items)
   for (int i = 0; i < n; ++i) {
     int count = 0;
     visit(i, [&](int) { ++count; });
@@ -274,7 +282,7 @@ void DemWorld::build_neighbour_list() {
   pair_j_.resize(npairs);
   pair_i_.resize(npairs);
   hist_.assign(std::size_t(npairs) * kHist, 0.0f);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if(n >= set_.parallel_min_items)
   for (int i = 0; i < n; ++i) {
     int w = row_start_[i];
     visit(i, [&](int j) { pair_j_[w++] = j; });
@@ -335,7 +343,8 @@ void DemWorld::rebuild_active_pairs() {
 void DemWorld::pair_forces(double dt) {
   const int na = int(active_pairs_.size());
   const ContactLaw law = pair_law_;
-#pragma omp parallel for schedule(static)
+  const double gx = set_.gravity_mps2.x(), gy = set_.gravity_mps2.y(), gz = set_.gravity_mps2.z();
+#pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int p = active_pairs_[k];
     const int i = pair_i_[p], j = pair_j_[p];
@@ -356,17 +365,27 @@ void DemWorld::pair_forces(double dt) {
     const double delta = rs - d;
     const double reff = r_[i] * r_[j] / rs;
     const double meff = 1.0 / (inv_m_[i] + inv_m_[j]);
-    const double wsum[3] = {r_[i] * wx_[i] + r_[j] * wx_[j], r_[i] * wy_[i] + r_[j] * wy_[j],
-                            r_[i] * wz_[i] + r_[j] * wz_[j]};
+    // Velocities predicted to the end of the step (v + ½dt·a with last step's a): the
+    // kick–drift velocity lags by dt/2, which under-damps (e too high by ~7 % at t_c/12).
+    const double hi = awake_[i] ? 0.5 * dt : 0.0, hj = awake_[j] ? 0.5 * dt : 0.0;
+    const double vi[3] = {vx_[i] + hi * (fx_[i] * inv_m_[i] + gx), vy_[i] + hi * (fy_[i] * inv_m_[i] + gy),
+                          vz_[i] + hi * (fz_[i] * inv_m_[i] + gz)};
+    const double vj[3] = {vx_[j] + hj * (fx_[j] * inv_m_[j] + gx), vy_[j] + hj * (fy_[j] * inv_m_[j] + gy),
+                          vz_[j] + hj * (fz_[j] * inv_m_[j] + gz)};
+    const double wi[3] = {wx_[i] + hi * tx_[i] * inv_i_[i], wy_[i] + hi * ty_[i] * inv_i_[i],
+                          wz_[i] + hi * tz_[i] * inv_i_[i]};
+    const double wj[3] = {wx_[j] + hj * tx_[j] * inv_i_[j], wy_[j] + hj * ty_[j] * inv_i_[j],
+                          wz_[j] + hj * tz_[j] * inv_i_[j]};
+    const double wsum[3] = {r_[i] * wi[0] + r_[j] * wj[0], r_[i] * wi[1] + r_[j] * wj[1],
+                            r_[i] * wi[2] + r_[j] * wj[2]};
     double wxn[3];
     cross(wsum, n, wxn);
-    const double vr[3] = {vx_[i] - vx_[j] - wxn[0], vy_[i] - vy_[j] - wxn[1],
-                          vz_[i] - vz_[j] - wxn[2]};
+    const double vr[3] = {vi[0] - vj[0] - wxn[0], vi[1] - vj[1] - wxn[1], vi[2] - vj[2] - wxn[2]};
     double kn = 0.0;
     const double fn = hertz_mindlin_force(law, reff, meff, delta, n, vr, h, dt, f, &kn);
     double nxf[3];
     cross(n, f, nxf);
-    const double wrel[3] = {wx_[i] - wx_[j], wy_[i] - wy_[j], wz_[i] - wz_[j]};
+    const double wrel[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
     double mr[3];
     rolling_torque(law, reff, fn, kn, n, wrel, h + 3, dt, mr);
     for (int c = 0; c < 3; ++c) {
@@ -379,10 +398,18 @@ void DemWorld::pair_forces(double dt) {
 void DemWorld::wall_forces(double dt) {
   const int na = int(awake_list_.size());
   const ContactLaw law = wall_law_;
-#pragma omp parallel for schedule(static)
+  const double gx = set_.gravity_mps2.x(), gy = set_.gravity_mps2.y(), gz = set_.gravity_mps2.z();
+#pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
     const double r = r_[i];
+    double* e = &ex_[6 * std::size_t(i)];
+    for (int c = 0; c < 6; ++c) e[c] = 0.0;
+    const double hdt = 0.5 * dt;  // predicted velocities, as in pair_forces
+    const double vi[3] = {vx_[i] + hdt * (fx_[i] * inv_m_[i] + gx), vy_[i] + hdt * (fy_[i] * inv_m_[i] + gy),
+                          vz_[i] + hdt * (fz_[i] * inv_m_[i] + gz)};
+    const double wi[3] = {wx_[i] + hdt * tx_[i] * inv_i_[i], wy_[i] + hdt * ty_[i] * inv_i_[i],
+                          wz_[i] + hdt * tz_[i] * inv_i_[i]};
     // Distance from each wall along its inward normal.
     const double dist[kWalls] = {z_[i] - box_.z_floor, x_[i] - box_.x_min, box_.x_max - x_[i],
                                  y_[i] - box_.y_min, box_.y_max - y_[i]};
@@ -396,22 +423,21 @@ void DemWorld::wall_forces(double dt) {
       }
       const double* n = normals[w];
       const double delta = r - dist[w];
-      const double rw[3] = {r * wx_[i], r * wy_[i], r * wz_[i]};
+      const double rw[3] = {r * wi[0], r * wi[1], r * wi[2]};
       double wxn[3];
       cross(rw, n, wxn);
-      const double vr[3] = {vx_[i] - wxn[0], vy_[i] - wxn[1], vz_[i] - wxn[2]};
+      const double vr[3] = {vi[0] - wxn[0], vi[1] - wxn[1], vi[2] - wxn[2]};
       double f[3], kn = 0.0;
       const double fn =
           hertz_mindlin_force(law, r, 1.0 / inv_m_[i], delta, n, vr, h, dt, f, &kn);
       double nxf[3];
       cross(n, f, nxf);
-      const double wrel[3] = {wx_[i], wy_[i], wz_[i]};
       double mr[3];
-      rolling_torque(law, r, fn, kn, n, wrel, h + 3, dt, mr);
-      fx_[i] += f[0]; fy_[i] += f[1]; fz_[i] += f[2];
-      tx_[i] += -r * nxf[0] + mr[0];
-      ty_[i] += -r * nxf[1] + mr[1];
-      tz_[i] += -r * nxf[2] + mr[2];
+      rolling_torque(law, r, fn, kn, n, wi, h + 3, dt, mr);
+      for (int c = 0; c < 3; ++c) {
+        e[c] += f[c];
+        e[3 + c] += -r * nxf[c] + mr[c];
+      }
     }
   }
 }
@@ -436,7 +462,8 @@ void DemWorld::body_forces(double dt) {
   const Vec3 org = body_.pose.translation();
   const Vec3 vb = body_.linear_velocity_mps, wb = body_.angular_velocity_radps;
   const ContactLaw law = wall_law_;
-#pragma omp parallel for schedule(dynamic, 16)
+  const double hdt = 0.5 * dt;
+#pragma omp parallel for schedule(dynamic, 16) if(nc >= set_.parallel_min_items)
   for (int k = 0; k < nc; ++k) {
     const int i = candidates_[k];
     const double r = r_[i];
@@ -484,8 +511,10 @@ void DemWorld::body_forces(double dt) {
       nw = dn > 0.0 ? Vec3(nw / dn) : Vec3(rot.col(2));
       const double n[3] = {nw.x(), nw.y(), nw.z()};
       // Particle surface velocity at the contact minus the body's velocity there.
-      const Vec3 wp(wx_[i], wy_[i], wz_[i]);
-      const Vec3 vp = Vec3(vx_[i], vy_[i], vz_[i]) - r * wp.cross(nw);
+      const Vec3 wp = Vec3(wx_[i], wy_[i], wz_[i]) + hdt * inv_i_[i] * Vec3(tx_[i], ty_[i], tz_[i]);
+      const Vec3 vp = Vec3(vx_[i], vy_[i], vz_[i]) +
+                      hdt * (inv_m_[i] * Vec3(fx_[i], fy_[i], fz_[i]) + set_.gravity_mps2) -
+                      r * wp.cross(nw);
       const Vec3 vbody = vb + wb.cross(qw - org);
       const double vr[3] = {vp.x() - vbody.x(), vp.y() - vbody.y(), vp.z() - vbody.z()};
       float scratch[3] = {0.0f, 0.0f, 0.0f};  // secondary contacts: no history
@@ -494,8 +523,8 @@ void DemWorld::body_forces(double dt) {
       const Vec3 fv(f[0], f[1], f[2]);
       const Vec3 tp = (-r * nw).cross(fv);
       // Written by this particle only: no race.
-      fx_[i] += f[0]; fy_[i] += f[1]; fz_[i] += f[2];
-      tx_[i] += tp.x(); ty_[i] += tp.y(); tz_[i] += tp.z();
+      double* e = &ex_[6 * std::size_t(i)];
+      for (int c = 0; c < 3; ++c) { e[c] += f[c]; e[3 + c] += tp[c]; }
       const Vec3 tb = (qw - org).cross(-fv);
       for (int c = 0; c < 3; ++c) { out[c] -= f[c]; out[3 + c] += tb[c]; }
     }
@@ -513,10 +542,11 @@ void DemWorld::body_forces(double dt) {
 
 void DemWorld::gather() {
   const int na = int(awake_list_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
-    double f[3] = {0, 0, 0}, t[3] = {0, 0, 0};
+    const double* e = &ex_[6 * std::size_t(i)];
+    double f[3] = {e[0], e[1], e[2]}, t[3] = {e[3], e[4], e[5]};
     for (int p = row_start_[i]; p < row_start_[i + 1]; ++p) {
       for (int c = 0; c < 3; ++c) {
         f[c] += pf_[3 * std::size_t(p) + c];
@@ -544,9 +574,9 @@ void DemWorld::compute_forces(double dt) {
   pair_forces(dt);
   timers_.pairs_s += since(t0);
   t0 = Clock::now();
-  gather();  // sets f, t from the pairs; walls and body add to them
-  wall_forces(dt);
+  wall_forces(dt);  // walls and body into ex_ (they read last step's f for prediction)
   body_forces(dt);
+  gather();         // f, t = ex_ + pairs
   timers_.walls_body_s += since(t0);
   forces_valid_ = true;
 }
@@ -557,7 +587,7 @@ void DemWorld::kick_drift(double dt) {
   const int na = int(awake_list_.size());
   const double h = 0.5 * dt;
   const Vec3 g = set_.gravity_mps2;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
     vx_[i] += h * (fx_[i] * inv_m_[i] + g.x());
@@ -576,7 +606,7 @@ void DemWorld::kick(double dt) {
   const int na = int(awake_list_.size());
   const double h = 0.5 * dt;
   const Vec3 g = set_.gravity_mps2;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
     vx_[i] += h * (fx_[i] * inv_m_[i] + g.x());
@@ -595,7 +625,7 @@ void DemWorld::bookkeeping(double dt) {
   const double vw2 = set_.wake_speed_mps * set_.wake_speed_mps;
   const int quiet_needed = int(std::ceil(set_.sleep_time_s / dt));
   int changed = 0;
-#pragma omp parallel for schedule(static) reduction(+ : changed)
+#pragma omp parallel for schedule(static) reduction(+ : changed) if(n >= set_.parallel_min_items)
   for (int i = 0; i < n; ++i) {
     char next = awake_[i];
     if (awake_[i]) {
@@ -784,6 +814,7 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
   quiet_steps_.resize(w);
   wall_hist_.resize(w * kWalls * kHist);
   body_hist_.assign(3 * w, 0.0f);
+  ex_.assign(6 * w, 0.0);
   r_max_ = 0.0; r_min_ = 1e30;
   for (double r : r_) { r_max_ = std::max(r_max_, r); r_min_ = std::min(r_min_, r); }
   old_row_start_.clear();
@@ -810,6 +841,7 @@ void DemWorld::sort_spatially() {
   permute(quiet_steps_, 1);
   permute(wall_hist_, kWalls * kHist);
   permute(body_hist_, 3);
+  permute(ex_, 6);
   old_row_start_.clear();
   clear_pairs();
 }
@@ -893,6 +925,7 @@ void DemWorld::read_state(std::istream& in) {
   x0_ = x_; y0_ = y_; z0_ = z_;
   awake_next_ = awake_;
   body_hist_.assign(3 * n, 0.0f);
+  ex_.assign(6 * n, 0.0);
   clear_pairs();
   // The loaded list seeds the history carry-over of the first build.
   row_start_ = rs; pair_j_ = pj; hist_ = hs;

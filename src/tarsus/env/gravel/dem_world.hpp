@@ -54,6 +54,7 @@ struct DemSettings {
   double wake_speed_mps = 0.008;  // an awake neighbour this fast wakes a sleeper it touches
   double wake_margin_m = 0.0;     // body box margin that keeps particles awake; 0 → 1.5 d_max
   int bookkeeping_interval = 10;  // steps between sleep/wake updates
+  int parallel_min_items = 2048;  // loops shorter than this run on one thread
 };
 
 // Wall-clock seconds spent per stage since construction (or reset_timers()).
@@ -132,6 +133,12 @@ class DemWorld {
   // Rayleigh time of the smallest sphere, π r √(ρ/G) / (0.1631ν + 0.8766) (Li, Xu,
   // Thornton 2005), the usual DEM step scale.
   double rayleigh_time_s() const;
+  // Hertz contact duration of two of the smallest spheres meeting at v_ref_mps:
+  // t_c = 2.87·(m*²/(R*·E*²·v))^(1/5) (Johnson 1985, §11.4).
+  double contact_time_s(double v_ref_mps = 1.0) const;
+  // The default contact step: t_c(1 m/s)/12, documented in docs/gravel.md (a normal
+  // impact then resolves its restitution within ~3 %, and results move < 3 % when it halves).
+  double default_time_step_s() const { return contact_time_s(1.0) / 12.0; }
   const DemTimers& timers() const { return timers_; }
   void reset_timers() { timers_ = DemTimers{}; }
 
@@ -162,6 +169,7 @@ class DemWorld {
   // Particles (n each).
   std::vector<double> x_, y_, z_, vx_, vy_, vz_, wx_, wy_, wz_;
   std::vector<double> fx_, fy_, fz_, tx_, ty_, tz_;  // contact force and torque
+  std::vector<double> ex_;  // (n × 6) wall + body force and torque of this step
   std::vector<double> r_, inv_m_, inv_i_;
   std::vector<double> x0_, y0_, z0_;  // positions at the last list build
   std::vector<char> awake_, awake_next_;

@@ -5,11 +5,12 @@
 //   1/E* = Σ(1−ν²)/E,  1/G* = Σ 2(2−ν)(1+ν)/E,  R* = r_i r_j/(r_i+r_j),  m* likewise
 //   S_n = 2E*√(R*δ),  S_t = 8G*√(R*δ)
 //   F_n = (2/3)S_n·δ − γ_n·v_n  (elastic part (4/3)E*√R*·δ^1.5, Hertz 1882)
-//   β = ln e / √(ln²e + π²),  γ_n = −2√(5/6)·β·√(S_n m*),  γ_t = −2√(5/6)·β·√(S_t m*)
+//   γ_n = D·√(S_n m*),  γ_t = D·√(S_t m*)  (REFERENCES: D = −2√(5/6)·β, β from ln e;
+//   here D is calibrated so that a normal impact gives e exactly, see below)
 //   F_t = −S_t·ξ − γ_t·v_t, capped at μ·F_n (ξ: tangential spring, the contact's history)
 // Rolling resistance: EPSD2 (Ai, Chen, Rotter, Ooi 2011, "Assessment of rolling resistance
 // models in DEM", Powder Technol. 206, model C without damping): k_r = 2.25·k_n·μ_r²·R*²,
-// M_r ← M_r − k_r·ω_roll·dt, capped at μ_r·R*·F_n.
+// M_r ← M_r − k_r·ω_rel·dt, capped at μ_r·R*·F_n (twist included, see rolling_torque).
 #include <cmath>
 
 namespace tarsus::gravel {
@@ -18,10 +19,47 @@ namespace tarsus::gravel {
 struct ContactLaw {
   double e_star_pa = 0.0;     // effective Young's modulus E*
   double g_star_pa = 0.0;     // effective shear modulus G*
-  double damping_beta = 0.0;  // −2√(5/6)·β  (≥ 0)
+  double damping_beta = 0.0;  // D in γ = D·√(S m*)  (≥ 0)
   double friction = 0.0;      // Coulomb μ
   double rolling = 0.0;       // rolling resistance μ_r (dimensionless, lever R*)
 };
+
+// The damping factor D (γ_n = D·√(S_n m*)) that makes a normal Hertz impact rebound with
+// restitution e. The LIGGGHTS/Tsuji closed form D = −2√(5/6)·ln e/√(ln²e + π²) gives
+// e ≈ 0.39 for a requested 0.3 (it is the linear-spring formula); e does not depend on the
+// impact speed for this damping (Tsuji, Tanaka, Ishida 1992), so D is found once from the
+// dimensionless impact x'' = −max(0, x^1.5 + D·√1.5·x^¼·x'), x(0) = 0, x'(0) = 1
+// (RK4, bisection on D), with the same no-cohesion clamp as the force below.
+inline double hertz_rebound(double d) {
+  const double c = d * std::sqrt(1.5);
+  auto acc = [c](double x, double v) {
+    if (x <= 0.0) return 0.0;
+    const double a = x * std::sqrt(x) + c * std::sqrt(std::sqrt(x)) * v;
+    return a > 0.0 ? -a : 0.0;
+  };
+  double x = 0.0, v = 1.0;
+  const double h = 2e-3;
+  for (int k = 0; k < 200000; ++k) {
+    const double k1x = v, k1v = acc(x, v);
+    const double k2x = v + 0.5 * h * k1v, k2v = acc(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+    const double k3x = v + 0.5 * h * k2v, k3v = acc(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+    const double k4x = v + h * k3v, k4v = acc(x + h * k3x, v + h * k3v);
+    x += h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    v += h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    if (x <= 0.0 && k > 0) return v < 0.0 ? -v : 0.0;
+  }
+  return 0.0;  // never left the contact (fully damped)
+}
+
+inline double hertz_damping_for_restitution(double e) {
+  if (e >= 1.0) return 0.0;
+  double lo = 0.0, hi = 20.0;
+  for (int it = 0; it < 48; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (hertz_rebound(mid) > e ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
 
 // Law for two bodies of the same material (E, ν), or a sphere on a rigid-ish wall of it.
 inline ContactLaw make_contact_law(double youngs_pa, double poisson, double restitution,
@@ -29,10 +67,7 @@ inline ContactLaw make_contact_law(double youngs_pa, double poisson, double rest
   ContactLaw c;
   c.e_star_pa = youngs_pa / (2.0 * (1.0 - poisson * poisson));
   c.g_star_pa = youngs_pa / (4.0 * (2.0 - poisson) * (1.0 + poisson));
-  const double pi = 3.14159265358979323846;
-  const double le = std::log(restitution);
-  const double beta = le / std::sqrt(le * le + pi * pi);
-  c.damping_beta = -2.0 * std::sqrt(5.0 / 6.0) * beta;
+  c.damping_beta = hertz_damping_for_restitution(restitution);
   c.friction = friction;
   c.rolling = rolling;
   return c;
@@ -100,7 +135,9 @@ inline double hertz_mindlin_force(const ContactLaw& c, double r_eff, double m_ef
 }
 
 // EPSD2 rolling resistance: updates the rolling torque m (history, torque on i) from the
-// relative angular velocity w_rel = ω_i − ω_j with its normal (twist) part removed.
+// relative angular velocity w_rel = ω_i − ω_j. The twist (normal) component is resisted
+// by the same spring and cap: without it a sphere spinning about the contact normal on a
+// floor never stops (and never sleeps).
 template <typename H>
 inline void rolling_torque(const ContactLaw& c, double r_eff, double fn, double kn,
                            const double n[3], const double w_rel[3], H m[3], double dt,
@@ -109,13 +146,10 @@ inline void rolling_torque(const ContactLaw& c, double r_eff, double fn, double 
     for (int k = 0; k < 3; ++k) { m[k] = H(0); out[k] = 0.0; }
     return;
   }
-  const double wn = w_rel[0] * n[0] + w_rel[1] * n[1] + w_rel[2] * n[2];
+  (void)n;
   const double kr = 2.25 * kn * c.rolling * c.rolling * r_eff * r_eff;
   double t[3];
-  double md = double(m[0]) * n[0] + double(m[1]) * n[1] + double(m[2]) * n[2];
-  for (int k = 0; k < 3; ++k) {
-    t[k] = double(m[k]) - md * n[k] - kr * (w_rel[k] - wn * n[k]) * dt;
-  }
+  for (int k = 0; k < 3; ++k) t[k] = double(m[k]) - kr * w_rel[k] * dt;
   const double t2 = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
   const double tmax = c.rolling * r_eff * fn;
   if (t2 > tmax * tmax) {

@@ -1,0 +1,1 @@
+tarsus_add_tests(env_gravel DEPS tarsus::env)

@@ -1,0 +1,175 @@
+// Physics of the DEM core: Hertz force vs analytic, restitution, energy, determinism.
+#include "tarsus/env/gravel/dem_world.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "tarsus/core/rng.hpp"
+
+namespace tarsus::gravel {
+namespace {
+
+DemMaterial test_material(double e = 0.3) {
+  DemMaterial m;
+  m.restitution = e;
+  return m;
+}
+
+TEST(HertzMindlin, ElasticForceMatchesHertz) {
+  const ContactLaw c = make_contact_law(5e7, 0.3, 0.3, 0.6, 0.0);
+  const double reff = 0.002, delta = 1e-5;
+  const double n[3] = {0, 0, 1}, vr[3] = {0, 0, 0};
+  float xi[3] = {0, 0, 0};
+  double f[3];
+  const double fn = hertz_mindlin_force(c, reff, 1e-3, delta, n, vr, xi, 1e-5, f);
+  const double e_star = 5e7 / (2.0 * (1.0 - 0.09));
+  const double expect = 4.0 / 3.0 * e_star * std::sqrt(reff) * std::pow(delta, 1.5);
+  EXPECT_NEAR(fn, expect, 1e-12 * expect);
+  EXPECT_NEAR(f[2], expect, 1e-12 * expect);
+}
+
+TEST(HertzMindlin, TangentialForceCappedByCoulomb) {
+  const ContactLaw c = make_contact_law(5e7, 0.3, 0.3, 0.5, 0.0);
+  const double n[3] = {0, 0, 1}, vr[3] = {1.0, 0, 0};
+  float xi[3] = {0, 0, 0};
+  double f[3];
+  double fn = 0;
+  for (int k = 0; k < 200; ++k) fn = hertz_mindlin_force(c, 0.002, 1e-3, 1e-5, n, vr, xi, 1e-4, f);
+  EXPECT_NEAR(std::hypot(f[0], f[1]), 0.5 * fn, 1e-9);
+  EXPECT_LT(f[0], 0.0);  // opposes the sliding
+}
+
+TEST(DemWorld, RestingSphereOverlapMatchesHertz) {
+  DemMaterial m = test_material();
+  DemBox box{-0.05, 0.05, -0.05, 0.05, 0.0, 0.1};
+  DemWorld w(m, box, DemSettings{});
+  const double r = 0.004;
+  w.add_particle(Vec3(0, 0, r), r);
+  const double dt = w.default_time_step_s();
+  for (int k = 0; k < int(0.3 / dt); ++k) w.step(dt);
+  const double mg = w.mass(0) * 9.81;
+  const double delta = std::pow(mg / (4.0 / 3.0 * w.wall_law().e_star_pa * std::sqrt(r)), 2.0 / 3.0);
+  EXPECT_NEAR(r - w.position(0).z(), delta, 0.005 * delta);
+}
+
+// Sphere thrown at the floor without gravity: rebound speed / impact speed = e.
+// dt_scale multiplies the default step.
+double floor_restitution(double e, double v_in, double dt_scale) {
+  DemSettings s;
+  s.gravity_mps2 = Vec3::Zero();
+  DemWorld w(test_material(e), DemBox{-0.05, 0.05, -0.05, 0.05, 0.0, 0.1}, s);
+  const double r = 0.004;
+  w.add_particle(Vec3(0, 0, r + 1e-4), r, Vec3(0, 0, -v_in));
+  const double dt = dt_scale * w.default_time_step_s();
+  for (int k = 0; k < 20000 && (w.velocity(0).z() < 0 || w.position(0).z() < r); ++k) w.step(dt);
+  return w.velocity(0).z() / v_in;
+}
+
+TEST(DemWorld, FloorReboundGivesRestitution) {
+  for (double e : {0.3, 0.6}) {
+    for (double v : {0.1, 1.0}) {
+      // Within 3 % at half the default step, 7 % at the default step (t_c/12: the contact
+      // is resolved in ~12 steps; the error is first order in dt).
+      EXPECT_NEAR(floor_restitution(e, v, 0.5), e, 0.03 * e) << "e " << e << " v " << v;
+      EXPECT_NEAR(floor_restitution(e, v, 1.0), e, 0.07 * e) << "e " << e << " v " << v;
+    }
+  }
+  // Insensitive to the step: half the step gives the same rebound within 2 %.
+  EXPECT_NEAR(floor_restitution(0.3, 0.5, 0.5), floor_restitution(0.3, 0.5, 1.0), 0.02 * 0.3);
+}
+
+TEST(DemWorld, HeadOnPairGivesRestitution) {
+  DemSettings s;
+  s.gravity_mps2 = Vec3::Zero();
+  DemWorld w(test_material(0.3), DemBox{-0.05, 0.05, -0.05, 0.05, 0.0, 0.1}, s);
+  const double r = 0.004;
+  w.add_particle(Vec3(-r - 1e-4, 0, 0.05), r, Vec3(0.25, 0, 0));
+  w.add_particle(Vec3(r + 1e-4, 0, 0.05), r, Vec3(-0.25, 0, 0));
+  const double dt = 0.5 * w.default_time_step_s();
+  for (int k = 0; k < 4000; ++k) w.step(dt);
+  const double v_rel = w.velocity(1).x() - w.velocity(0).x();
+  EXPECT_NEAR(v_rel / 0.5, 0.3, 0.03 * 0.3);
+  EXPECT_NEAR(w.velocity(0).x() + w.velocity(1).x(), 0.0, 1e-12);  // momentum
+}
+
+// A small heap of random spheres falling into the box.
+DemWorld make_heap(int n, double e, double mu, std::uint64_t seed, bool sleep = false,
+                   bool threaded = false) {
+  DemMaterial m = test_material(e);
+  m.friction = mu;
+  m.wall_friction = mu;
+  m.rolling_friction = 0.1;
+  DemSettings s;
+  s.sleep = sleep;
+  if (threaded) s.parallel_min_items = 0;  // exercise the threaded paths on a small heap
+  DemWorld w(m, DemBox{-0.03, 0.03, -0.03, 0.03, 0.0, 0.2}, s);
+  Rng rng(seed);
+  const double d = 0.0095;
+  int placed = 0;
+  for (int k = 0; placed < n; ++k) {
+    const int a = k % 6, b = (k / 6) % 6, c = k / 36;
+    const Vec3 p(-0.025 + a * d + rng.uniform(-5e-4, 5e-4), -0.025 + b * d + rng.uniform(-5e-4, 5e-4),
+                 0.005 + c * d);
+    w.add_particle(p, 0.004 * (1.0 + rng.uniform(-0.05, 0.05)));
+    ++placed;
+  }
+  return w;
+}
+
+TEST(DemWorld, EnergyNeverGrows) {
+  DemWorld w = make_heap(150, 0.3, 0.5, 7);
+  const double dt = w.default_time_step_s();
+  double e_prev = w.kinetic_energy_j() + w.potential_energy_j() + w.elastic_energy_j();
+  for (int block = 0; block < 30; ++block) {
+    for (int k = 0; k < 200; ++k) w.step(dt);
+    const double e = w.kinetic_energy_j() + w.potential_energy_j() + w.elastic_energy_j();
+    // Tangential spring energy is left out; allow a tiny numerical slack.
+    EXPECT_LE(e, e_prev + 1e-6 * std::abs(e_prev) + 1e-7) << "block " << block;
+    e_prev = e;
+  }
+  EXPECT_TRUE(w.finite());
+}
+
+TEST(DemWorld, ElasticFrictionlessConservesEnergy) {
+  DemWorld w = make_heap(60, 1.0, 0.0, 3);
+  const double dt = 0.5 * w.default_time_step_s();
+  const double e0 = w.kinetic_energy_j() + w.potential_energy_j() + w.elastic_energy_j();
+  for (int k = 0; k < 12000; ++k) w.step(dt);
+  const double e1 = w.kinetic_energy_j() + w.potential_energy_j() + w.elastic_energy_j();
+  // No damping, no friction: conserved (rolling springs may hold a little energy).
+  EXPECT_LE(e1, e0 + 1e-4 * std::abs(e0));
+  EXPECT_GE(e1, e0 - 0.02 * std::abs(e0));
+}
+
+TEST(DemWorld, SameResultForOneAndTwoThreads) {
+  std::uint64_t h[2];
+  for (int t = 1; t <= 2; ++t) {
+    omp_set_num_threads(t);
+    DemWorld w = make_heap(200, 0.3, 0.6, 11, true, true);
+    const double dt = w.default_time_step_s();
+    for (int k = 0; k < 3000; ++k) w.step(dt);
+    h[t - 1] = w.state_hash();
+  }
+  omp_set_num_threads(2);
+  EXPECT_EQ(h[0], h[1]);
+}
+
+TEST(DemWorld, SettledHeapFallsAsleepAndStateRoundTrips) {
+  DemWorld w = make_heap(120, 0.3, 0.6, 5, true);
+  const double dt = w.default_time_step_s();
+  for (int k = 0; k < int(1.0 / dt) && w.awake_count() > 0; ++k) w.step(dt);
+  EXPECT_EQ(w.awake_count(), 0u);
+  std::stringstream ss;
+  w.write_state(ss);
+  DemWorld v(w.material(), w.box(), w.settings());
+  v.read_state(ss);
+  EXPECT_EQ(v.size(), w.size());
+  EXPECT_EQ(v.state_hash(), w.state_hash());
+}
+
+}  // namespace
+}  // namespace tarsus::gravel
