@@ -1,0 +1,36 @@
+#pragma once
+// Quadric-error mesh simplification (Garland & Heckbert 1997, "Surface simplification
+// using quadric error metrics") by halfedge collapse, for closed oriented 2-manifolds.
+//
+// The same rules as OpenMesh's DecimaterT with ModQuadricT + ModNormalFlippingT: a
+// collapse u → v moves nothing (v keeps its position, so e.g. a flat mounting face stays
+// flat); its cost is (Q_u + Q_v)(v), Q the sum of the fundamental quadrics of the planes
+// of the faces around a vertex; a collapse is legal only if it keeps the surface a
+// manifold (link condition: u and v share exactly the two vertices opposite their edge,
+// and neither of those has valence 3) and no remaining face turns by more than
+// max_normal_deviation_deg or degenerates. The cheapest legal collapse goes first (ties
+// broken by vertex indices: deterministic).
+//
+// Written here because OpenMesh 9's DecimaterT spent ~150 ms per 4 500-face leg (its
+// is_collapse_ok allocates on every call; measured with callgrind), against a 10 ms budget
+// for the whole genome → STL pipeline. decimate_openmesh() keeps the library path for
+// comparison.
+#include <cstddef>
+
+#include "tarsus/shape/mesh.hpp"
+
+namespace tarsus {
+
+struct DecimateOptions {
+  std::size_t target_faces = 0;
+  double max_normal_deviation_deg = 60.0;
+};
+
+// Returns the simplified mesh (unused vertices removed). Stops early when no legal
+// collapse is left.
+TriangleMesh decimate_quadric(const TriangleMesh& mesh, const DecimateOptions& opt);
+
+// The same through OpenMesh (DecimaterT, ModQuadricT, ModNormalFlippingT).
+TriangleMesh decimate_openmesh(const TriangleMesh& mesh, const DecimateOptions& opt);
+
+}  // namespace tarsus

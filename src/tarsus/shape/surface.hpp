@@ -1,0 +1,47 @@
+#pragma once
+// VoxelGrid → closed, oriented, 2-manifold triangle surface (DESIGN §1: isosurface,
+// smooth, decimate). Pipeline, all in voxel units until the final scaling to metres:
+//
+// 1. Cuberille surface: one outward quad per face between a full voxel and an empty one
+//    (or the grid boundary). Full voxels are 6-connected: where two full voxels meet only
+//    along an edge (four quads on one grid edge) each voxel's two quads are glued to each
+//    other, and grid corners are split into one vertex per closed fan of quads. The result
+//    is a closed oriented 2-manifold by construction with exactly the voxels' volume.
+// 2. Taubin λ|μ smoothing (Taubin 1995, "A signal processing approach to fair surface
+//    design": x ← x + λ·L(x), then x ← x + μ·L(x), uniform umbrella Laplacian over quad
+//    edges) which rounds the staircase without the shrinkage of plain Laplacian
+//    smoothing. Vertices on the top face (y = 0) keep y = 0 so the mounting face stays
+//    flat.
+// 3. Quads split into triangles, then quadric-error decimation (decimate.hpp: the rules of
+//    OpenMesh's DecimaterT + ModQuadricT + ModNormalFlippingT, about 50× faster) to
+//    keep_fraction of the faces; the link condition keeps the surface a closed manifold.
+// 4. Scaled to metres in the grid frame (see voxel_grid.hpp).
+#include <cstddef>
+
+#include "tarsus/shape/mesh.hpp"
+#include "tarsus/shape/voxel_grid.hpp"
+
+namespace tarsus {
+
+struct SurfaceOptions {
+  int smooth_iterations = 10;          // λ|μ pairs
+  double taubin_lambda = 0.5;
+  double taubin_mu = -0.53;            // |μ| slightly > λ: pass-band k_PB ≈ 0.1
+  double keep_fraction = 0.10;         // decimation keeps 10 % of the faces (DESIGN §2)
+  double max_normal_deviation_deg = 60.0;  // per collapse (ModNormalFlippingT)
+  bool decimate = true;
+  bool use_openmesh = false;           // OpenMesh DecimaterT instead of decimate_quadric
+};
+
+struct SurfaceResult {
+  TriangleMesh mesh;                      // metres, grid frame
+  std::size_t faces_before_decimation = 0;
+  std::size_t faces_after_decimation = 0;
+};
+
+// Step 1 only, in voxel units (no smoothing, no decimation): for tests and mass checks.
+TriangleMesh cuberille_surface(const VoxelGrid& grid);
+
+SurfaceResult build_surface(const VoxelGrid& grid, const SurfaceOptions& opt = {});
+
+}  // namespace tarsus
