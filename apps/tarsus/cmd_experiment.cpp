@@ -1,0 +1,80 @@
+// tarsus experiment F.toml [--threads T] [--out DIR] [--json]
+// Repeats × environments ([experiment] section) into one run directory; re-running the
+// same command continues a killed experiment (finished runs are skipped).
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "command.hpp"
+#include "tarsus/core/error.hpp"
+#include "tarsus/run/experiment.hpp"
+
+namespace tarsus::cli {
+
+namespace {
+
+struct ExperimentOptions {
+  std::string config, out;
+  int threads = -1;
+  bool json = false;
+};
+
+void run_experiment_cmd(const ExperimentOptions& o) {
+  run::RunConfig c = run::load_config(o.config);
+  if (!o.out.empty()) c.out_dir = o.out;
+  if (o.threads >= 0) c.threads = o.threads;
+  run::validate(c, o.config);
+  for (const auto& env : c.environments)
+    run::builtin_objectives().get(env, o.config, "experiment.environments");
+  run::RunDirectory dir{c.out_dir};
+  if (dir.has_store()) {
+    // Resuming: the configuration must be the one the experiment started with.
+    run::RunConfig saved = run::load_run_config(dir, "--out");
+    run::RunConfig a = saved, b = c;
+    a.threads = b.threads = 0;
+    if (run::config_to_toml(a) != run::config_to_toml(b))
+      throw InputError(o.config, "", "differs from the configuration of the experiment in '" +
+                                         dir.root.string() +
+                                         "' (config.toml there); use another [output] dir or --out");
+  } else {
+    dir = run::create_run_directory(c.out_dir, c, o.out.empty() ? o.config : "--out");
+  }
+  const auto summaries = run::run_experiment(c, dir, c.threads, [&](const run::ExperimentRunSummary& s) {
+    std::cerr << s.key.env << " repeat " << s.key.repeat << (s.skipped ? " (already done)" : "")
+              << ": best " << format_number(s.best) << " after " << s.generations << " generations\n";
+  });
+  if (o.json) {
+    nlohmann::json runs = nlohmann::json::array();
+    for (const auto& s : summaries)
+      runs.push_back({{"env", s.key.env}, {"repeat", s.key.repeat}, {"seed", s.seed},
+                      {"best", std::isfinite(s.best) ? nlohmann::json(s.best) : nlohmann::json(nullptr)},
+                      {"generations", s.generations}, {"skipped", s.skipped}});
+    print(nlohmann::json{{"run_dir", dir.root.string()}, {"runs", runs}}.dump(2) + "\n");
+  } else {
+    std::ostringstream s;
+    s << summaries.size() << " runs (" << c.environments.size() << " environments x " << c.repeats
+      << " repeats) in " << dir.root.string() << "\n";
+    print(s.str());
+  }
+}
+
+void setup_experiment(CLI::App& app) {
+  auto o = std::make_shared<ExperimentOptions>();
+  CLI::App* sub = app.add_subcommand("experiment", "Repeats x environments from a TOML file (resumable)");
+  sub->add_option("config", o->config, "Experiment configuration (TOML; [experiment] section)")
+      ->required()
+      ->type_name("F.toml");
+  sub->add_option("--threads", o->threads, "Total threads, 0 = all cores")->type_name("T")->check(CLI::Range(0, 4096));
+  sub->add_option("--out", o->out, "Run directory (default: [output] dir)")->type_name("DIR");
+  sub->add_flag("--json", o->json, "Print a JSON summary");
+  sub->callback([o] { run_experiment_cmd(*o); });
+}
+
+}  // namespace
+
+TARSUS_COMMAND(50, setup_experiment);
+
+}  // namespace tarsus::cli

@@ -1,0 +1,104 @@
+// tarsus export RUN_DIR [--generation G] [--best] [--stl|--obj] [--env E] [--repeat R] -o DIR
+// Writes the population of a generation (default: the last one written) of each run in the
+// store as printable meshes (millimetres) plus the genome JSON beside each, named
+// <env>_r<repeat>_g<generation>_rank<k>.{stl|obj,json}. --best: only rank 0.
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "command.hpp"
+#include "tarsus/core/error.hpp"
+#include "tarsus/core/file_io.hpp"
+#include "tarsus/evo/selection.hpp"
+#include "tarsus/genome/genome_json.hpp"
+#include "tarsus/run/leg_export.hpp"
+#include "tarsus/run/run_directory.hpp"
+#include "tarsus/run/store.hpp"
+
+namespace tarsus::cli {
+
+namespace {
+
+struct ExportOptions {
+  std::string run_dir, out, env;
+  int generation = -1, repeat = -1;
+  bool best = false, stl = false, obj = false, json = false;
+};
+
+void run_export(const ExportOptions& o) {
+  namespace fs = std::filesystem;
+  const run::RunDirectory dir{o.run_dir};
+  if (!dir.has_store())
+    throw InputError(o.run_dir, "", "is not a run directory (no experiment.sqlite)");
+  if (o.stl && o.obj) throw InputError("--obj", "", "give either --stl or --obj, not both");
+  const std::string format = o.obj ? "obj" : "stl";
+  run::ExperimentStore store(dir.store_path().string(), false);
+  // Validate everything before writing anything.
+  struct Job {
+    run::RunKey key;
+    int generation;
+    std::vector<evo::Individual> pop;
+  };
+  std::vector<Job> jobs;
+  for (const auto& key : store.runs()) {
+    if (!o.env.empty() && key.env != o.env) continue;
+    if (o.repeat >= 0 && key.repeat != o.repeat) continue;
+    const auto last = store.last_generation(key);
+    if (!last) continue;
+    const int g = o.generation >= 0 ? o.generation : *last;
+    if (g > *last)
+      throw InputError("--generation", "", "value " + std::to_string(g) + " out of range [0, " +
+                                               std::to_string(*last) + "] for " + key.env +
+                                               " repeat " + std::to_string(key.repeat));
+    auto pop = store.load_population(key, g);
+    if (o.best && pop.size() > 1) pop.resize(1);
+    jobs.push_back({key, g, std::move(pop)});
+  }
+  if (jobs.empty())
+    throw InputError(o.env.empty() ? o.run_dir : "--env", "", "no stored run matches");
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) throw InputError("-o", "", "cannot create '" + o.out + "': " + ec.message());
+  nlohmann::json files = nlohmann::json::array();
+  for (const auto& job : jobs)
+    for (std::size_t k = 0; k < job.pop.size(); ++k) {
+      const auto& ind = job.pop[k];
+      const std::string stem = job.key.env + "_r" + std::to_string(job.key.repeat) + "_g" +
+                               std::to_string(job.generation) + "_rank" + std::to_string(k);
+      write_file_atomic(fs::path(o.out) / (stem + ".json"), genome_to_json(ind.genome));
+      const bool mesh = run::write_leg(fs::path(o.out) / stem, ind.genome, format);
+      files.push_back({{"stem", stem}, {"mesh", mesh}, {"valid", evo::is_valid(ind.record)},
+                       {"fitness", evo::is_valid(ind.record) ? nlohmann::json(ind.record.fitness) : nlohmann::json(nullptr)}});
+    }
+  if (o.json) {
+    print(nlohmann::json{{"out", o.out}, {"format", format}, {"files", files}}.dump(2) + "\n");
+  } else {
+    std::ostringstream s;
+    s << "exported " << files.size() << " legs (" << format << " + genome JSON) to " << o.out << "\n";
+    print(s.str());
+  }
+}
+
+void setup_export(CLI::App& app) {
+  auto o = std::make_shared<ExportOptions>();
+  CLI::App* sub = app.add_subcommand("export", "Write legs of a run as STL/OBJ meshes and genome JSON");
+  sub->add_option("run_dir", o->run_dir, "Run directory")->required()->type_name("RUN_DIR");
+  sub->add_option("--generation", o->generation, "Generation (default: the last one written)")
+      ->type_name("G")->check(CLI::NonNegativeNumber);
+  sub->add_flag("--best", o->best, "Only the best individual of the generation");
+  sub->add_flag("--stl", o->stl, "STL meshes (default)");
+  sub->add_flag("--obj", o->obj, "OBJ meshes");
+  sub->add_option("--env", o->env, "Only runs of this environment")->type_name("E");
+  sub->add_option("--repeat", o->repeat, "Only this repeat")->type_name("R")->check(CLI::NonNegativeNumber);
+  sub->add_option("-o,--out", o->out, "Output folder (created)")->required()->type_name("DIR");
+  sub->add_flag("--json", o->json, "Print the list of files as JSON");
+  sub->callback([o] { run_export(*o); });
+}
+
+}  // namespace
+
+TARSUS_COMMAND(90, setup_export);
+
+}  // namespace tarsus::cli

@@ -1,0 +1,139 @@
+#include "tarsus/run/evaluator.hpp"
+
+#include <cmath>
+#include <exception>
+
+#include "tarsus/genome/genome_json.hpp"
+
+namespace tarsus::run {
+
+EvaluationRecord Evaluator::evaluate_one(const Objective& objective, const EvalRequest& request) {
+  EvaluationRecord r;
+  try {
+    r = objective.evaluate(*request.genome, request.context);
+  } catch (const std::exception& e) {
+    r = EvaluationRecord{};
+    r.status = EvalStatus::kRejected;
+    r.reject_kind = "exception";
+    r.reject_reason = e.what();
+  } catch (...) {
+    r = EvaluationRecord{};
+    r.status = EvalStatus::kRejected;
+    r.reject_kind = "exception";
+    r.reject_reason = "unknown exception";
+  }
+  if (r.ok() && !std::isfinite(r.fitness)) {
+    r.status = EvalStatus::kRejected;
+    r.reject_kind = "non_finite";
+    r.reject_reason = "the objective returned a non-finite fitness";
+  }
+  if (!r.ok()) r.fitness = std::numeric_limits<double>::infinity();
+  return r;
+}
+
+Evaluator::Evaluator(const ObjectiveFactory& factory, int threads) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (int i = 0; i < threads; ++i) objectives_.push_back(factory());
+  if (threads > 1)
+    for (int i = 0; i < threads; ++i) workers_.emplace_back([this, i] { worker(static_cast<std::size_t>(i)); });
+}
+
+Evaluator::~Evaluator() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  start_cv_.notify_all();
+  for (auto& t : workers_) t.join();
+}
+
+void Evaluator::worker(std::size_t w) {
+  std::uint64_t seen = 0;
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      start_cv_.wait(lock, [&] { return stop_ || epoch_ != seen; });
+      if (stop_) return;
+      seen = epoch_;
+    }
+    const auto& batch = *batch_;
+    for (;;) {
+      const std::size_t i = next_.fetch_add(1);
+      if (i >= batch.size()) break;
+      (*out_)[i] = evaluate_one(*objectives_[w], batch[i]);
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (--active_ == 0) done_cv_.notify_one();
+    }
+  }
+}
+
+std::vector<EvaluationRecord> Evaluator::evaluate(const std::vector<EvalRequest>& batch) {
+  std::vector<EvaluationRecord> out(batch.size());
+  if (batch.empty()) return out;
+  if (workers_.empty()) {
+    for (std::size_t i = 0; i < batch.size(); ++i) out[i] = evaluate_one(*objectives_[0], batch[i]);
+    return out;
+  }
+  std::unique_lock<std::mutex> lock(mutex_);
+  batch_ = &batch;
+  out_ = &out;
+  next_.store(0);
+  active_ = workers_.size();
+  ++epoch_;
+  start_cv_.notify_all();
+  done_cv_.wait(lock, [&] { return active_ == 0; });
+  batch_ = nullptr;
+  out_ = nullptr;
+  return out;
+}
+
+const EvaluationRecord* EvalCache::find(const std::string& key) const {
+  const auto it = map_.find(key);
+  return it == map_.end() ? nullptr : &it->second;
+}
+
+CachedBatchResult evaluate_cached(Evaluator& evaluator, EvalCache& cache,
+                                  const std::vector<const Genome*>& genomes,
+                                  const std::vector<EvalContext>& contexts) {
+  const std::size_t n = genomes.size();
+  CachedBatchResult res;
+  res.records.resize(n);
+  res.from_cache.assign(n, false);
+  std::vector<std::string> keys(n);
+  std::vector<EvalRequest> todo;
+  std::vector<std::size_t> todo_index;
+  std::unordered_map<std::string, std::size_t> first_in_batch;
+  std::vector<std::size_t> copy_from(n, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    keys[i] = genome_to_json(*genomes[i], -1);
+    if (const EvaluationRecord* hit = cache.find(keys[i])) {
+      res.records[i] = *hit;
+      res.from_cache[i] = true;
+      continue;
+    }
+    const auto [it, fresh] = first_in_batch.emplace(keys[i], i);
+    if (!fresh) {
+      copy_from[i] = it->second;
+      continue;
+    }
+    todo.push_back({genomes[i], contexts[i]});
+    todo_index.push_back(i);
+  }
+  const std::vector<EvaluationRecord> computed = evaluator.evaluate(todo);
+  for (std::size_t t = 0; t < todo.size(); ++t) {
+    res.records[todo_index[t]] = computed[t];
+    cache.insert(keys[todo_index[t]], computed[t]);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (copy_from[i] < n) {
+      res.records[i] = res.records[copy_from[i]];
+      res.from_cache[i] = true;
+    }
+  res.evaluated = static_cast<int>(todo.size());
+  res.cache_hits = static_cast<int>(n - todo.size());
+  return res;
+}
+
+}  // namespace tarsus::run

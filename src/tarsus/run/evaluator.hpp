@@ -1,0 +1,86 @@
+#pragma once
+// Batch evaluation on a pool of std::threads (the GA never spawns threads).
+//
+// Each worker owns its own Objective instance, built by the factory when the evaluator is
+// constructed. A batch is a flat list of requests; workers take the next index from an
+// atomic counter and write the record at that index, so the output depends only on the
+// requests, never on the thread count or on scheduling.
+//
+// Failures never crash a run: an exception thrown by an objective becomes a rejection
+// (reject_kind "exception", the message as reason), and an "ok" record with a non-finite
+// fitness becomes a rejection of kind "non_finite".
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <unordered_map>
+#include <vector>
+
+#include "tarsus/run/objective.hpp"
+
+namespace tarsus::run {
+
+struct EvalRequest {
+  const Genome* genome = nullptr;
+  EvalContext context;
+};
+
+class Evaluator {
+ public:
+  // threads ≤ 0: std::thread::hardware_concurrency(). With 1 thread evaluation runs on
+  // the calling thread.
+  Evaluator(const ObjectiveFactory& factory, int threads);
+  ~Evaluator();
+  Evaluator(const Evaluator&) = delete;
+  Evaluator& operator=(const Evaluator&) = delete;
+
+  int threads() const { return static_cast<int>(objectives_.size()); }
+  std::vector<EvaluationRecord> evaluate(const std::vector<EvalRequest>& batch);
+
+  // Exposed for tests: one guarded evaluation.
+  static EvaluationRecord evaluate_one(const Objective& objective, const EvalRequest& request);
+
+ private:
+  void worker(std::size_t w);
+
+  std::vector<std::unique_ptr<Objective>> objectives_;
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable start_cv_, done_cv_;
+  const std::vector<EvalRequest>* batch_ = nullptr;
+  std::vector<EvaluationRecord>* out_ = nullptr;
+  std::atomic<std::size_t> next_{0};
+  std::size_t active_ = 0;
+  std::uint64_t epoch_ = 0;
+  bool stop_ = false;
+};
+
+// Identical genomes are evaluated once per run: the cache is keyed by the canonical
+// one-line genome JSON (genome_to_json(g, -1)). Within a batch the first occurrence (in
+// index order) is evaluated and the later ones copy its record, so the result is the same
+// whatever the schedule; a resumed run refills the cache from the store.
+class EvalCache {
+ public:
+  const EvaluationRecord* find(const std::string& key) const;
+  void insert(const std::string& key, const EvaluationRecord& r) { map_.emplace(key, r); }
+  std::size_t size() const { return map_.size(); }
+
+ private:
+  std::unordered_map<std::string, EvaluationRecord> map_;
+};
+
+struct CachedBatchResult {
+  std::vector<EvaluationRecord> records;
+  std::vector<bool> from_cache;  // true where the record was copied, not computed
+  int evaluated = 0;
+  int cache_hits = 0;
+};
+
+// Evaluates genomes[i] with contexts[i], consulting and filling the cache.
+CachedBatchResult evaluate_cached(Evaluator& evaluator, EvalCache& cache,
+                                  const std::vector<const Genome*>& genomes,
+                                  const std::vector<EvalContext>& contexts);
+
+}  // namespace tarsus::run

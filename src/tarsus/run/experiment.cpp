@@ -1,0 +1,85 @@
+#include "tarsus/run/experiment.hpp"
+
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "tarsus/run/objective.hpp"
+
+namespace tarsus::run {
+
+std::vector<ExperimentRunSummary> run_experiment(const RunConfig& config, const RunDirectory& dir,
+                                                 int threads, const RunFinishedFn& on_finished) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Resolve every objective first: an unavailable environment fails before any work.
+  std::vector<ObjectiveFactory> factories;
+  for (const auto& env : config.environments)
+    factories.push_back(builtin_objectives()
+                            .get(env, dir.config_path().string(), "experiment.environments")
+                            .make(config_to_toml(config), dir.config_path().string()));
+  std::vector<ExperimentRunSummary> runs;
+  std::vector<std::size_t> env_of;
+  for (std::size_t e = 0; e < config.environments.size(); ++e)
+    for (int r = 0; r < config.repeats; ++r) {
+      ExperimentRunSummary s;
+      s.key = {config.environments[e], r};
+      s.seed = config.seed + static_cast<std::uint64_t>(r);
+      runs.push_back(s);
+      env_of.push_back(e);
+    }
+  {
+    ExperimentStore store(dir.store_path().string());
+    store.set_meta("config_toml", config_to_toml(config));
+    for (auto& s : runs) s.skipped = store.run_status(s.key) == std::optional<std::string>("done");
+  }
+  const int concurrent = std::max(1, std::min(threads, static_cast<int>(runs.size())));
+  const int per_run = std::max(1, threads / concurrent);
+  std::atomic<std::size_t> next{0};
+  std::mutex m;
+  std::exception_ptr error;
+  auto work = [&] {
+    try {
+      ExperimentStore store(dir.store_path().string());
+      for (;;) {
+        const std::size_t i = next.fetch_add(1);
+        if (i >= runs.size()) return;
+        {
+          std::lock_guard<std::mutex> lock(m);
+          if (error) return;
+        }
+        ExperimentRunSummary& s = runs[i];
+        if (!s.skipped) {
+          RunSpec spec;
+          spec.key = s.key;
+          spec.seed = s.seed;
+          spec.ga = config.ga;
+          if (config.legs != "none") {
+            spec.legs_dir = dir.legs_path();
+            spec.legs_prefix = s.key.env + "_r" + std::to_string(s.key.repeat) + "_";
+            spec.legs_format = config.legs_format;
+          }
+          Evaluator ev(factories[env_of[i]], per_run);
+          run_evolution(spec, store, ev);
+        }
+        const auto stats = store.load_stats(s.key);
+        s.generations = stats.empty() ? 0 : stats.back().generation;
+        s.best = stats.empty() ? 0.0 : stats.back().best;
+        if (on_finished) {
+          std::lock_guard<std::mutex> lock(m);
+          on_finished(s);
+        }
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(m);
+      if (!error) error = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < concurrent; ++t) pool.emplace_back(work);
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return runs;
+}
+
+}  // namespace tarsus::run

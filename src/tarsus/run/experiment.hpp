@@ -1,0 +1,31 @@
+#pragma once
+// `tarsus experiment`: repeats × environments in one run directory and one store.
+// Repeat r of every environment uses seed + r (common random numbers: the same initial
+// population in each environment; repeat 0 equals `tarsus evolve` with the same seed).
+// Runs are scheduled in parallel where cores allow: min(runs, threads) runs at once, each
+// with threads / concurrent evaluation threads. Runs already marked done are skipped and
+// unfinished ones resume, so re-running the command continues a killed experiment.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "tarsus/run/run_config.hpp"
+#include "tarsus/run/run_directory.hpp"
+#include "tarsus/run/runner.hpp"
+
+namespace tarsus::run {
+
+struct ExperimentRunSummary {
+  RunKey key;
+  std::uint64_t seed = 0;
+  bool skipped = false;  // already done
+  double best = 0.0;
+  int generations = 0;
+};
+
+using RunFinishedFn = std::function<void(const ExperimentRunSummary&)>;
+
+std::vector<ExperimentRunSummary> run_experiment(const RunConfig& config, const RunDirectory& dir,
+                                                 int threads, const RunFinishedFn& on_finished = {});
+
+}  // namespace tarsus::run

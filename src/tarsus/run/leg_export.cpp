@@ -1,0 +1,23 @@
+#include "tarsus/run/leg_export.hpp"
+
+#include "tarsus/shape/mesh_io.hpp"
+#include "tarsus/shape/surface.hpp"
+#include "tarsus/shape/voxelize.hpp"
+
+namespace tarsus::run {
+
+bool write_leg(const std::filesystem::path& base, const Genome& genome, const std::string& format) {
+  const VoxelizeResult v = voxelize(genome);
+  if (v.grid.count() == 0) return false;
+  const SurfaceResult s = build_surface(v.grid);
+  if (s.mesh.empty()) return false;
+  std::filesystem::path p = base;
+  p += "." + format;
+  if (format == "obj")
+    write_obj(p, s.mesh);
+  else
+    write_stl(p, s.mesh);
+  return true;
+}
+
+}  // namespace tarsus::run

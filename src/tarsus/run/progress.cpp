@@ -1,0 +1,62 @@
+#include "tarsus/run/progress.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace tarsus::run {
+
+std::string format_duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long t = std::lround(s);
+  char buf[32];
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else if (t >= 60)
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%lds", t);
+  return buf;
+}
+
+ProgressPrinter::ProgressPrinter(std::ostream& out, bool terminal, std::string label)
+    : out_(out), terminal_(terminal), label_(std::move(label)), start_(std::chrono::steady_clock::now()) {}
+
+void ProgressPrinter::operator()(const GenerationReport& rep, int total) {
+  const int g = rep.stats.generation;
+  if (first_generation_ < 0) {
+    first_generation_ = g;
+    start_ = std::chrono::steady_clock::now();
+  }
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const int done = g - first_generation_ + 1;
+  const double eta = done > 0 ? elapsed / done * (total - g) : NAN;
+  char best[32];
+  if (std::isfinite(rep.stats.best))
+    std::snprintf(best, sizeof best, "%.6g", rep.stats.best);
+  else
+    std::snprintf(best, sizeof best, "none valid");
+  const std::string prefix = label_.empty() ? "" : label_ + " ";
+  if (terminal_) {
+    const int width = 30;
+    const int filled = total > 0 ? width * g / total : width;
+    std::string bar(static_cast<std::size_t>(filled), '#');
+    bar.resize(width, '.');
+    out_ << "\r" << prefix << "[" << bar << "] gen " << g << "/" << total << "  best " << best
+         << "  ETA " << format_duration(eta) << "   " << std::flush;
+    drawn_ = true;
+  } else {
+    char mean[32];
+    std::snprintf(mean, sizeof mean, "%.6g", rep.stats.mean);
+    out_ << prefix << "generation " << g << "/" << total << " best " << best << " mean " << mean
+         << " valid " << rep.stats.n_valid << " evaluated " << rep.evaluations << " cached "
+         << rep.cache_hits << " eta " << format_duration(eta) << "\n" << std::flush;
+  }
+}
+
+void ProgressPrinter::finish() {
+  if (terminal_ && drawn_) out_ << "\n" << std::flush;
+  drawn_ = false;
+}
+
+}  // namespace tarsus::run

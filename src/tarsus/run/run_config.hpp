@@ -1,0 +1,44 @@
+#pragma once
+// A run's configuration (TOML; every field documented in configs/default.toml).
+// Sections read here: [run], [ga], [genome], [output], [experiment]. Sections [robot],
+// [gait] and [env] belong to robot/ and env/: they are kept verbatim (re-serialised) and
+// handed to the objective; [provenance] is written by tarsus and ignored when read.
+// Unknown sections or keys, wrong types and out-of-range values throw
+// InputError(file, "section.key", "value ... allowed ...").
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tarsus/evo/ga_config.hpp"
+
+namespace tarsus::run {
+
+inline constexpr int kStoreSchemaVersion = 1;
+
+struct RunConfig {
+  // [run]
+  std::uint64_t seed = 1;
+  std::string env = "soil";
+  int threads = 0;  // 0 = all cores
+  // [ga] and [genome]
+  evo::GaConfig ga;
+  // [output]
+  std::string out_dir = "runs/evolve";
+  std::string legs = "best";        // "best": best leg per generation + final population; "none"
+  std::string legs_format = "stl";  // "stl" or "obj"
+  // [experiment] (tarsus experiment)
+  int repeats = 10;
+  std::vector<std::string> environments = {"soil", "gravel", "fluid"};
+  // [robot], [gait], [env] as TOML text.
+  std::string passthrough_toml;
+};
+
+RunConfig config_from_toml(const std::string& text, const std::string& source);
+RunConfig load_config(const std::string& path);
+// Range checks on everything (also after command-line overrides).
+void validate(const RunConfig& c, const std::string& source);
+// The complete configuration, every field explicit, plus a [provenance] section with the
+// tarsus version, genome format and store schema. config_from_toml(config_to_toml(c)) == c.
+std::string config_to_toml(const RunConfig& c);
+
+}  // namespace tarsus::run

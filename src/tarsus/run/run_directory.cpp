@@ -1,0 +1,37 @@
+#include "tarsus/run/run_directory.hpp"
+
+#include "tarsus/core/error.hpp"
+#include "tarsus/core/file_io.hpp"
+
+namespace tarsus::run {
+
+namespace fs = std::filesystem;
+
+RunDirectory create_run_directory(const fs::path& root, const RunConfig& config,
+                                  const std::string& flag) {
+  RunDirectory dir{root};
+  if (dir.has_store())
+    throw InputError(flag, "", "run directory '" + root.string() +
+                                   "' already holds a run; use --resume to continue it or choose "
+                                   "another directory");
+  std::error_code ec;
+  if (fs::exists(root, ec) && !fs::is_directory(root, ec))
+    throw InputError(flag, "", "'" + root.string() + "' exists and is not a directory");
+  fs::create_directories(dir.legs_path(), ec);
+  if (ec) throw InputError(flag, "", "cannot create '" + dir.legs_path().string() + "': " + ec.message());
+  write_file_atomic(dir.config_path(), config_to_toml(config));
+  return dir;
+}
+
+RunConfig load_run_config(const RunDirectory& dir, const std::string& flag) {
+  if (!fs::exists(dir.config_path()) || !dir.has_store())
+    throw InputError(flag, "", "'" + dir.root.string() +
+                                   "' is not a run directory (no config.toml and experiment.sqlite)");
+  return load_config(dir.config_path().string());
+}
+
+void save_run_config(const RunDirectory& dir, const RunConfig& config) {
+  write_file_atomic(dir.config_path(), config_to_toml(config));
+}
+
+}  // namespace tarsus::run

@@ -1,0 +1,132 @@
+#include "tarsus/run/sqlite.hpp"
+
+#include <sqlite3.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace tarsus::run {
+
+namespace {
+[[noreturn]] void fail(sqlite3* db, const std::string& what) {
+  throw std::runtime_error("sqlite: " + what + ": " + (db ? sqlite3_errmsg(db) : "no connection"));
+}
+}  // namespace
+
+Database::Database(const std::string& path, bool create) : path_(path) {
+  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0) |
+                    SQLITE_OPEN_FULLMUTEX;
+  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw std::runtime_error("sqlite: cannot open '" + path + "': " + msg);
+  }
+  sqlite3_busy_timeout(db_, 60000);
+}
+
+Database::~Database() { sqlite3_close(db_); }
+
+void Database::exec(const std::string& sql) {
+  char* err = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+    const std::string msg = err ? err : "unknown error";
+    sqlite3_free(err);
+    throw std::runtime_error("sqlite: " + msg + " in: " + sql.substr(0, 200));
+  }
+}
+
+Statement Database::prepare(const std::string& sql) { return Statement(db_, sql); }
+
+Statement::Statement(sqlite3* db, const std::string& sql) : sql_(sql) {
+  if (sqlite3_prepare_v2(db, sql.c_str(), static_cast<int>(sql.size()), &stmt_, nullptr) !=
+      SQLITE_OK)
+    fail(db, "prepare '" + sql.substr(0, 200) + "'");
+}
+
+Statement::~Statement() { sqlite3_finalize(stmt_); }
+
+Statement::Statement(Statement&& o) noexcept : stmt_(o.stmt_), sql_(std::move(o.sql_)) {
+  o.stmt_ = nullptr;
+}
+
+Statement& Statement::bind(int i, std::int64_t v) {
+  if (sqlite3_bind_int64(stmt_, i, v) != SQLITE_OK) fail(sqlite3_db_handle(stmt_), "bind");
+  return *this;
+}
+
+Statement& Statement::bind(int i, double v) {
+  if (!std::isfinite(v)) return bind_null(i);
+  if (sqlite3_bind_double(stmt_, i, v) != SQLITE_OK) fail(sqlite3_db_handle(stmt_), "bind");
+  return *this;
+}
+
+Statement& Statement::bind(int i, const std::string& v) {
+  if (sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT) !=
+      SQLITE_OK)
+    fail(sqlite3_db_handle(stmt_), "bind");
+  return *this;
+}
+
+Statement& Statement::bind_null(int i) {
+  if (sqlite3_bind_null(stmt_, i) != SQLITE_OK) fail(sqlite3_db_handle(stmt_), "bind");
+  return *this;
+}
+
+bool Statement::step() {
+  const int rc = sqlite3_step(stmt_);
+  if (rc == SQLITE_ROW) return true;
+  if (rc == SQLITE_DONE) return false;
+  fail(sqlite3_db_handle(stmt_), "step '" + sql_.substr(0, 200) + "'");
+}
+
+void Statement::run() {
+  while (step()) {
+  }
+  reset();
+}
+
+void Statement::reset() {
+  sqlite3_reset(stmt_);
+  sqlite3_clear_bindings(stmt_);
+}
+
+std::int64_t Statement::column_int(int c) const { return sqlite3_column_int64(stmt_, c); }
+
+double Statement::column_double(int c) const {
+  if (column_is_null(c)) return std::numeric_limits<double>::quiet_NaN();
+  return sqlite3_column_double(stmt_, c);
+}
+
+std::optional<double> Statement::column_optional_double(int c) const {
+  if (column_is_null(c)) return std::nullopt;
+  return sqlite3_column_double(stmt_, c);
+}
+
+std::string Statement::column_text(int c) const {
+  const auto* p = sqlite3_column_text(stmt_, c);
+  if (p == nullptr) return {};
+  return std::string(reinterpret_cast<const char*>(p),
+                     static_cast<std::size_t>(sqlite3_column_bytes(stmt_, c)));
+}
+
+bool Statement::column_is_null(int c) const { return sqlite3_column_type(stmt_, c) == SQLITE_NULL; }
+
+Transaction::Transaction(Database& db) : db_(db) { db_.exec("BEGIN IMMEDIATE"); }
+
+Transaction::~Transaction() {
+  if (!done_) {
+    try {
+      db_.exec("ROLLBACK");
+    } catch (...) {
+    }
+  }
+}
+
+void Transaction::commit() {
+  db_.exec("COMMIT");
+  done_ = true;
+}
+
+}  // namespace tarsus::run

@@ -1,0 +1,199 @@
+// `tarsus evolve`, `tarsus experiment`, `tarsus export`: run the built binary (TARSUS_BINARY)
+// with the cheap "shape-target" demo objective.
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+};
+
+Result run(const std::string& args, bool merge_stderr = false) {
+  const std::string cmd =
+      std::string("'") + TARSUS_BINARY + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  Result r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("tarsus_evolve_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+std::string quick(const fs::path& out) {
+  return "evolve --env shape-target --generations 3 --out '" + out.string() + "'";
+}
+
+TEST(Evolve, JsonHasGenerationsAndBestGenome) {
+  const fs::path d = scratch("json");
+  const Result r = run(quick(d / "run") + " --json --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.at("generations").size(), 4u);
+  for (const auto& g : j["generations"]) {
+    EXPECT_TRUE(g.contains("best"));
+    EXPECT_TRUE(g.contains("mean"));
+    EXPECT_TRUE(g.contains("worst"));
+  }
+  EXPECT_GE(j.at("best_genome").at("splines").size(), 5u);
+  EXPECT_TRUE(fs::exists(d / "run" / "config.toml"));
+  EXPECT_TRUE(fs::exists(d / "run" / "experiment.sqlite"));
+  EXPECT_TRUE(fs::exists(d / "run" / "legs" / "gen_0003_best.stl"));
+  EXPECT_TRUE(fs::exists(d / "run" / "legs" / "final_rank_19.stl"));
+  // The saved config reproduces the run.
+  const Result again = run("evolve --config '" + (d / "run" / "config.toml").string() + "' --out '" +
+                           (d / "again").string() + "' --json --threads 1");
+  ASSERT_EQ(again.exit_code, 0);
+  auto a = nlohmann::json::parse(again.out);
+  EXPECT_EQ(a["generations"], j["generations"]);
+  EXPECT_EQ(a["best_genome"], j["best_genome"]);
+}
+
+TEST(Evolve, HumanOutputAndPlainProgressLines) {
+  const fs::path d = scratch("human");
+  const Result r = run(quick(d / "run"), true);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("generation 3/3 best"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("best fitness"), std::string::npos);
+  EXPECT_NE(r.out.find("not an environment"), std::string::npos);
+}
+
+TEST(Evolve, SoilNotAvailableIsExit2) {
+  const fs::path d = scratch("soil");
+  const Result r = run("evolve --generations 1 --out '" + (d / "run").string() + "'", true);
+  // Until the soil stride evaluation registers "soil", the command must refuse, not fake it.
+  if (r.exit_code == 0) GTEST_SKIP() << "soil is registered in this build";
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("environment 'soil' is not available"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "run"));  // nothing written
+}
+
+TEST(Evolve, BadFlagsAreExit2WithMessage) {
+  const fs::path d = scratch("flags");
+  const std::string out = " --out '" + (d / "run").string() + "'";
+  const struct {
+    std::string args, message;
+  } cases[] = {
+      {"--env nowhere", "environment 'nowhere' is not available"},
+      {"--env shape-target --population 1", "--population: ga.population value 1 out of range [2, 100000]"},
+      {"--env shape-target --population 3", "--population: ga.tournament_size value 4 out of range [1, 3]"},
+      {"--env shape-target --generations -2", "--generations: value '-2' is not an integer"},
+      {"--env shape-target --seed x", "--seed: value 'x' is not an integer in [0, 9223372036854775807]"},
+      {"--env shape-target --threads 1.5", "--threads: value '1.5' is not an integer"},
+      {"--env shape-target --resume", "not a run directory"},
+      {"--env shape-target --config /nonexistent.toml", "/nonexistent.toml: cannot open"},
+  };
+  for (const auto& c : cases) {
+    const Result r = run("evolve " + c.args + out, true);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.message), std::string::npos) << c.args << "\n" << r.out;
+  }
+  EXPECT_FALSE(fs::exists(d / "run" / "experiment.sqlite"));
+}
+
+TEST(Evolve, BadConfigFilesAreExit2WithFileFieldAndRange) {
+  const fs::path d = scratch("config");
+  const struct {
+    std::string toml, message;
+  } cases[] = {
+      {"[ga]\npopulaton = 20\n", "field 'ga.populaton': unknown key (allowed in [ga]: population,"},
+      {"[ga]\npopulation = \"many\"\n", "field 'ga.population': expected an integer, got a string"},
+      {"[ga]\np_spline = 2.0\n", "field 'ga.p_spline': value 2 out of range [0, 1]"},
+      {"[ga]\nmutation_sigma_fraction = -0.1\n", "field 'ga.mutation_sigma_fraction': value -0.1 out of range"},
+      {"[genome]\nmin_splines = 8\nmax_splines = 6\n", "field 'genome.max_splines': value 6 out of range [8, 64]"},
+      {"[output]\nlegs_format = \"ply\"\n", "field 'output.legs_format': value \"ply\" not one of \"stl\", \"obj\""},
+      {"[rnu]\nseed = 1\n", "field 'rnu': unknown section"},
+      {"[run]\nseed = 1\nseed = 2\n", "field 'line 3"},
+      {"[run]\nenv = \"gravelly\"\n", "field 'run.env': environment 'gravelly' is not available"},
+  };
+  int i = 0;
+  for (const auto& c : cases) {
+    const fs::path f = d / ("bad" + std::to_string(i++) + ".toml");
+    write(f, c.toml);
+    const Result r = run("evolve --config '" + f.string() + "' --out '" + (d / "run").string() + "'", true);
+    EXPECT_EQ(r.exit_code, 2) << c.toml << r.out;
+    EXPECT_NE(r.out.find(f.string() + ": " + c.message), std::string::npos) << c.toml << "\n" << r.out;
+  }
+  EXPECT_FALSE(fs::exists(d / "run"));
+}
+
+TEST(Evolve, RefusesExistingRunAndResumeChecksFlags) {
+  const fs::path d = scratch("existing");
+  ASSERT_EQ(run(quick(d / "run") + " --seed 5").exit_code, 0);
+  const Result again = run(quick(d / "run"), true);
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.out.find("already holds a run"), std::string::npos);
+  const Result seed = run("evolve --resume --seed 6 --out '" + (d / "run").string() + "'", true);
+  EXPECT_EQ(seed.exit_code, 2);
+  EXPECT_NE(seed.out.find("--seed: cannot change on --resume: the run was started with 5"), std::string::npos)
+      << seed.out;
+  // Resuming a finished run with more generations extends it.
+  const Result more = run("evolve --resume --generations 5 --json --out '" + (d / "run").string() + "'");
+  ASSERT_EQ(more.exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(more.out).at("generations").size(), 6u);
+}
+
+TEST(Export, WritesBestLegAndGenomes) {
+  const fs::path d = scratch("export");
+  ASSERT_EQ(run(quick(d / "run")).exit_code, 0);
+  const Result r = run("export '" + (d / "run").string() + "' --best --obj -o '" + (d / "legs").string() + "' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(d / "legs" / "shape-target_r0_g3_rank0.obj"));
+  EXPECT_TRUE(fs::exists(d / "legs" / "shape-target_r0_g3_rank0.json"));
+  EXPECT_EQ(run("export '" + (d / "run").string() + "' --generation 9 -o '" + (d / "x").string() + "'").exit_code, 2);
+  EXPECT_FALSE(fs::exists(d / "x"));
+  EXPECT_EQ(run("export '" + d.string() + "' -o '" + (d / "y").string() + "'").exit_code, 2);
+  ASSERT_EQ(run("export '" + (d / "run").string() + "' --generation 0 -o '" + (d / "all").string() + "'").exit_code, 0);
+  EXPECT_TRUE(fs::exists(d / "all" / "shape-target_r0_g0_rank19.stl"));
+}
+
+TEST(Experiment, RepeatsRunAndResumeSkipsDone) {
+  const fs::path d = scratch("experiment");
+  const fs::path f = d / "exp.toml";
+  write(f, "[ga]\ngenerations = 2\n[output]\ndir = \"" + (d / "run").string() +
+               "\"\nlegs = \"none\"\n[experiment]\nrepeats = 3\nenvironments = [\"shape-target\"]\n");
+  const Result r = run("experiment '" + f.string() + "' --threads 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.at("runs").size(), 3u);
+  EXPECT_EQ(j["runs"][2]["seed"], 3);
+  const Result again = run("experiment '" + f.string() + "' --json");
+  ASSERT_EQ(again.exit_code, 0);
+  const auto k = nlohmann::json::parse(again.out);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(k["runs"][i]["skipped"].get<bool>());
+    EXPECT_EQ(k["runs"][i]["best"], j["runs"][i]["best"]);
+  }
+  // Repeat 0 of an experiment is `tarsus evolve` with the same seed.
+  const Result single = run("evolve --env shape-target --generations 2 --seed 1 --json --out '" +
+                            (d / "single").string() + "'");
+  EXPECT_EQ(nlohmann::json::parse(single.out)["generations"].back()["best"], j["runs"][0]["best"]);
+  write(f, "[experiment]\nenvironments = [\"soil\", \"shape-target\"]\n");
+  EXPECT_EQ(run("experiment '" + f.string() + "'").exit_code, 2);
+}
+
+}  // namespace

@@ -1,0 +1,1 @@
+tarsus_add_tests(run DEPS tarsus::run)

@@ -1,0 +1,104 @@
+#include "tarsus/run/store.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "tarsus/run/record_json.hpp"
+
+namespace tarsus::run {
+namespace {
+
+std::string temp_db(const char* name) {
+  const auto p = std::filesystem::temp_directory_path() / (std::string("tarsus_store_") + name + ".sqlite");
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(p.string() + suffix);
+  return p.string();
+}
+
+evo::Individual make(std::int64_t birth, double fitness, bool ok) {
+  evo::Individual i;
+  Rng r(5, static_cast<std::uint64_t>(birth));
+  i.genome = random_genome(r);
+  i.birth = birth;
+  i.generation = birth < 3 ? 0 : 1;
+  i.index = static_cast<int>(birth % 3);
+  i.parent_a = birth < 3 ? -1 : 0;
+  i.parent_b = birth < 3 ? -1 : 1;
+  i.operators = {"crossover[0,2)", "gauss:60"};
+  i.record.status = ok ? EvalStatus::kOk : EvalStatus::kRejected;
+  i.record.fitness = ok ? fitness : std::numeric_limits<double>::infinity();
+  i.record.reject_kind = ok ? "" : "disconnected";
+  i.record.voxel_count = 100 + static_cast<int>(birth);
+  i.record.joints[1].peak_abs_nm = 0.1 + fitness;
+  return i;
+}
+
+TEST(RecordJson, RoundTripExact) {
+  EvaluationRecord r;
+  r.fitness = 0.1 + 0.2;
+  r.torque_mean_nm = 1.0 / 3.0;
+  r.joints[2].saturated_fraction = 1e-300;
+  r.time_sim_s = 5.0;  // timings are not part of the JSON
+  const EvaluationRecord b = record_from_json(record_to_json(r));
+  EXPECT_EQ(b.fitness, r.fitness);
+  EXPECT_EQ(b.torque_mean_nm, r.torque_mean_nm);
+  EXPECT_EQ(b.joints[2].saturated_fraction, r.joints[2].saturated_fraction);
+  EXPECT_EQ(b.time_sim_s, 0.0);
+  EvaluationRecord rej;
+  rej.status = EvalStatus::kRejected;
+  EXPECT_TRUE(std::isinf(record_from_json(record_to_json(rej)).fitness));
+}
+
+TEST(Store, WritesAndReloadsAGeneration) {
+  const std::string path = temp_db("roundtrip");
+  const RunKey key{"shape-target", 2};
+  std::vector<evo::Individual> gen0 = {make(0, 3.0, true), make(1, 1.5, true), make(2, 0, false)};
+  std::vector<evo::Individual> surv = {gen0[1], gen0[0], gen0[2]};
+  {
+    ExperimentStore s(path);
+    s.begin_run(key, 42, 10);
+    s.write_generation(key, 0, gen0, {false, false, true}, surv, evo::compute_stats(surv, 0), 0.5);
+    EXPECT_EQ(s.meta("store_schema").value(), "1");
+    Statement m = s.db().prepare("PRAGMA journal_mode");
+    ASSERT_TRUE(m.step());
+    EXPECT_EQ(m.column_text(0), "wal");
+  }
+  ExperimentStore s(path, false);
+  EXPECT_EQ(s.last_generation(key).value(), 0);
+  EXPECT_FALSE(s.last_generation({"soil", 2}).has_value());
+  const auto pop = s.load_population(key, 0);
+  ASSERT_EQ(pop.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(pop[i].genome, surv[i].genome);
+    EXPECT_EQ(pop[i].birth, surv[i].birth);
+    EXPECT_EQ(pop[i].operators, surv[i].operators);
+    EXPECT_EQ(pop[i].record.status, surv[i].record.status);
+    EXPECT_EQ(pop[i].record.fitness, surv[i].record.fitness);
+    EXPECT_EQ(pop[i].record.joints[1].peak_abs_nm, surv[i].record.joints[1].peak_abs_nm);
+  }
+  EXPECT_EQ(pop[0].parent_a, -1);
+  const auto all = s.load_individuals(key);
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_TRUE(all[2].from_cache);
+  const auto stats = s.load_stats(key);
+  ASSERT_EQ(stats.size(), 1u);
+  EXPECT_EQ(stats[0].best, 1.5);
+  EXPECT_EQ(stats[0].n_rejected, 1);
+  EXPECT_EQ(s.runs().size(), 1u);
+  EXPECT_EQ(s.run_status(key).value(), "running");
+}
+
+TEST(Store, FailedTransactionLeavesNothing) {
+  const std::string path = temp_db("atomic");
+  ExperimentStore s(path);
+  const RunKey key{"x", 0};
+  std::vector<evo::Individual> g = {make(0, 1.0, true), make(0, 2.0, true)};  // duplicate birth
+  EXPECT_THROW(s.write_generation(key, 0, g, {}, g, evo::compute_stats(g, 0), 0.0), std::runtime_error);
+  EXPECT_FALSE(s.last_generation(key).has_value());
+  Statement c = s.db().prepare("SELECT COUNT(*) FROM individuals");
+  ASSERT_TRUE(c.step());
+  EXPECT_EQ(c.column_int(0), 0);
+}
+
+}  // namespace
+}  // namespace tarsus::run
