@@ -1,0 +1,1 @@
+tarsus_add_tests(robot DEPS tarsus::robot)
