@@ -1,0 +1,62 @@
+#include "tarsus/env/gravel/gravel_environment.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace tarsus::gravel {
+
+GravelEnvironment::GravelEnvironment(const GravelEnvironmentOptions& opts) : opts_(opts) {
+  const auto dir = opts_.cache_dir.empty() ? default_cache_dir() : opts_.cache_dir;
+  DemWorld w = load_or_prepare_bed(opts_.bed, dir, &info_);
+  prepared_ = serialize_bed(w, opts_.bed);
+  // Always start from the serialised state, so a fresh bed, a cached one and reset()
+  // give bit-identical runs.
+  reset();
+  dt_c_ = bed_time_step_s(*world_, opts_.bed);
+}
+
+void GravelEnvironment::set_body(const TriangleMesh& mesh) {
+  mesh_ = mesh;
+  world_->set_body(mesh_);
+}
+
+void GravelEnvironment::reset() {
+  world_ = std::make_unique<DemWorld>(deserialize_bed(prepared_, opts_.bed));
+  world_->settings().sleep = opts_.sleep;
+  if (!opts_.sleep) world_->wake_all();
+  if (!mesh_.empty()) world_->set_body(mesh_);
+  steps_ = 0;
+}
+
+StepStatus GravelEnvironment::step(const BodyState& state, double dt_s, Wrench& wrench) {
+  StepStatus st;
+  wrench = Wrench{};
+  if (!(dt_s > 0.0)) {
+    st.ok = false;
+    st.reason = "gravel: non-positive time step";
+    return st;
+  }
+  const int n = std::max(1, int(std::ceil(dt_s / dt_c_ - 1e-9)));
+  const double h = dt_s / n;
+  world_->set_body_state(state);
+  for (int k = 0; k < n; ++k) {
+    world_->step(h);
+    wrench.force_n += world_->body_wrench().force_n;
+    wrench.torque_nm += world_->body_wrench().torque_nm;
+  }
+  wrench.force_n /= n;
+  wrench.torque_nm /= n;
+  ++steps_;
+  if (!wrench.force_n.allFinite() || !wrench.torque_nm.allFinite() ||
+      (steps_ % 50 == 0 && !world_->finite())) {
+    st.ok = false;
+    st.reason = "gravel: NaN in the DEM state (step " + std::to_string(steps_) + ")";
+  } else if (steps_ % 50 == 0 && world_->max_speed_mps() > opts_.max_speed_mps) {
+    st.ok = false;
+    st.reason = "gravel: a grain exceeded " + std::to_string(opts_.max_speed_mps) +
+                " m/s (blow-up; contact step too large for this material?)";
+  }
+  return st;
+}
+
+}  // namespace tarsus::gravel

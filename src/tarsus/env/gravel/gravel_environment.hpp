@@ -1,0 +1,45 @@
+#pragma once
+// The gravel environment (Environment interface): a cached, settled DEM bed and the leg
+// as a kinematic triangle mesh. Each control step (e.g. 1 ms) runs n = ⌈dt/dt_c⌉ contact
+// sub-steps with the body moving at the given velocity; the wrench is the mean over them.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "tarsus/env/environment.hpp"
+#include "tarsus/env/gravel/dem_world.hpp"
+#include "tarsus/env/gravel/gravel_bed.hpp"
+
+namespace tarsus::gravel {
+
+struct GravelEnvironmentOptions {
+  BedSpec bed;
+  std::filesystem::path cache_dir;  // empty: default_cache_dir()
+  bool sleep = true;                // sleeping far from the leg (docs/gravel.md)
+  double max_speed_mps = 20.0;      // a grain faster than this is a blow-up
+};
+
+class GravelEnvironment : public Environment {
+ public:
+  explicit GravelEnvironment(const GravelEnvironmentOptions& opts);
+  std::string name() const override { return "gravel"; }
+  void set_body(const TriangleMesh& mesh) override;
+  void reset() override;
+  StepStatus step(const BodyState& state, double dt_s, Wrench& wrench) override;
+
+  const DemWorld& world() const { return *world_; }
+  DemWorld& world() { return *world_; }
+  const BedInfo& bed_info() const { return info_; }
+  double contact_dt_s() const { return dt_c_; }
+
+ private:
+  GravelEnvironmentOptions opts_;
+  BedInfo info_;
+  std::string prepared_;  // the settled bed, serialised (reset() reloads it)
+  std::unique_ptr<DemWorld> world_;
+  TriangleMesh mesh_;
+  double dt_c_ = 0.0;
+  long steps_ = 0;
+};
+
+}  // namespace tarsus::gravel
