@@ -1,7 +1,8 @@
 tarsus_add_module(env
   SOURCES registry.cpp probes.cpp validation.cpp
           soil/soil_params.cpp soil/scm_terrain.cpp soil/soil_probes.cpp
-          gravel/dem_world.cpp
+          gravel/dem_world.cpp gravel/gravel_params.cpp gravel/gravel_bed.cpp
+          gravel/gravel_environment.cpp
   DEPS tarsus::core tarsus::shape tomlplusplus::tomlplusplus)
 # Gravel (DEM) kernels run OpenMP over particles.
 if(TARSUS_WITH_OPENMP)

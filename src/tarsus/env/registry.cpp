@@ -6,6 +6,7 @@
 
 #include "tarsus/core/error.hpp"
 #include "tarsus/env/soil/scm_terrain.hpp"
+#include "tarsus/env/gravel/gravel_environment.hpp"
 
 namespace tarsus {
 
@@ -25,9 +26,20 @@ std::unique_ptr<Environment> make_soil(const EnvironmentOptions& o) {
   return std::make_unique<soil::ScmTerrain>(std::move(params), grid);
 }
 
+std::unique_ptr<Environment> make_gravel(const EnvironmentOptions& o) {
+  gravel::GravelEnvironmentOptions g;
+  g.bed.material = o.material.empty() ? gravel::gravel_preset("gravel-8mm")
+                                      : gravel::resolve_gravel(o.material, o.material_source);
+  g.bed.container_x_m = o.container_x_m;
+  g.bed.container_y_m = o.container_y_m;
+  g.bed.depth_m = o.container_depth_m;
+  return std::make_unique<gravel::GravelEnvironment>(g);
+}
+
 const std::vector<std::pair<std::string, Factory>>& factories() {
   static const std::vector<std::pair<std::string, Factory>> all = {
       {"soil", make_soil},
+      {"gravel", make_gravel},
   };
   return all;
 }
