@@ -26,13 +26,13 @@ class FreeObjective : public run::Objective {
   }
 };
 
-// A fixed-cost objective: ~2 ms of arithmetic per genome.
+// A fixed-cost objective: a fixed amount of arithmetic (about 2 ms on one idle core).
 class FixedCostObjective : public run::Objective {
  public:
   EvaluationRecord evaluate(const Genome& g, const run::EvalContext&) const override {
-    volatile double acc = 0;
-    const auto t0 = std::chrono::steady_clock::now();
-    while (std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(2)) acc = acc + 1.0;
+    double acc = 1.0;
+    for (int i = 0; i < 2'000'000; ++i) acc = acc * 1.0000001 + 1e-9;
+    benchmark::DoNotOptimize(acc);
     EvaluationRecord r;
     r.fitness = static_cast<double>(g.splines.size());
     return r;

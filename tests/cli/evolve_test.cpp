@@ -44,13 +44,20 @@ fs::path scratch(const std::string& name) {
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
-std::string quick(const fs::path& out) {
-  return "evolve --env shape-target --generations 3 --out '" + out.string() + "'";
+// Three generations of the demo objective; leg meshes off unless asked (they dominate the time).
+std::string quick(const fs::path& out, bool legs = false) {
+  std::string cfg;
+  if (!legs) {
+    const fs::path f = out.parent_path() / (out.filename().string() + ".toml");
+    write(f, "[output]\nlegs = \"none\"\n");
+    cfg = " --config '" + f.string() + "'";
+  }
+  return "evolve --env shape-target --generations 3" + cfg + " --out '" + out.string() + "'";
 }
 
 TEST(Evolve, JsonHasGenerationsAndBestGenome) {
   const fs::path d = scratch("json");
-  const Result r = run(quick(d / "run") + " --json --threads 2");
+  const Result r = run(quick(d / "run", true) + " --json --threads 2");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j.at("generations").size(), 4u);

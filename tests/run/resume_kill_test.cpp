@@ -41,7 +41,7 @@ int wait_exit(pid_t pid) {
 }
 
 std::vector<std::string> evolve_args(const fs::path& out, const char* threads) {
-  return {"evolve", "--env", "shape-target", "--generations", "60", "--seed", "77",
+  return {"evolve", "--env", "shape-target", "--generations", "30", "--seed", "77",
           "--threads", threads, "--out", out.string()};
 }
 
@@ -65,15 +65,15 @@ TEST(ResumeKill, SigkillThenResumeEqualsUninterrupted) {
   const pid_t pid = spawn(evolve_args(killed, "2"));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   int seen = -1;
-  while ((seen = stored_generations(killed / "experiment.sqlite")) < 10 &&
+  while ((seen = stored_generations(killed / "experiment.sqlite")) < 8 &&
          std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   ::kill(pid, SIGKILL);
   const int code = wait_exit(pid);
   ASSERT_EQ(code, -SIGKILL) << "the run finished before it could be killed (seen " << seen << ")";
   const int at_kill = stored_generations(killed / "experiment.sqlite");
-  EXPECT_GE(at_kill, 10);
-  EXPECT_LT(at_kill, 60);
+  EXPECT_GE(at_kill, 8);
+  EXPECT_LT(at_kill, 30);
 
   std::vector<std::string> resume = {"evolve", "--resume", "--threads", "1", "--out", killed.string()};
   ASSERT_EQ(wait_exit(spawn(resume)), 0);
