@@ -48,6 +48,10 @@ function(tarsus_add_tests module)
       TARSUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     tarsus_target_settings(${exe})
     gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
-    add_dependencies(${exe} tarsus)
+    # Only the CLI tests need the binary; module tests must build even when another
+    # module (and so the binary) is broken.
+    if(module STREQUAL "cli")
+      add_dependencies(${exe} tarsus)
+    endif()
   endforeach()
 endfunction()
