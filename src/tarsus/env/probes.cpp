@@ -61,7 +61,9 @@ std::vector<PlateSample> plate_load_path(Environment& env, double side_m,
     const double t = s * o.dt_s;
     state.pose = Eigen::Isometry3d::Identity();
     state.pose.translation() = Vec3(o.x_m, o.y_m, z + half_t);
-    state.linear_velocity_mps = Vec3(0.0, 0.0, s > 0 ? (z - z_prev) / o.dt_s : 0.0);
+    // Quasi-static: the plate is reported at rest, so rate terms (SCM damping R·v) vanish
+    // and the secant stiffness below measures the static response only.
+    state.linear_velocity_mps = Vec3::Zero();
     const StepStatus st = env.step(state, o.dt_s, w);
     if (!st.ok) throw std::runtime_error("plate probe: " + st.reason);
     const double f = w.force_n.z();

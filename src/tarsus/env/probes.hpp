@@ -38,7 +38,8 @@ struct PlateSample {
 // Drives a square plate (side side_m) through the load history quasi-statically: each step
 // moves the plate by a relaxed Newton step ω·(load − F_z)/k̂ (k̂ the measured secant
 // stiffness, ω = ½, steps ≤ max_step_m), so it creeps onto equilibrium without the
-// overshoot of a plate under inertia. Returns one sample per knot (the state when that
+// overshoot of a plate under inertia. The plate is reported at rest each step (quasi-static:
+// rate-dependent terms such as SCM damping do not act). Returns one sample per knot (the state when that
 // knot's time is reached). Throws std::runtime_error if the model reports a failed step.
 std::vector<PlateSample> plate_load_path(Environment& env, double side_m,
                                          const std::vector<LoadKnot>& knots,

@@ -7,6 +7,7 @@
 #include "tarsus/core/error.hpp"
 #include "tarsus/env/soil/scm_terrain.hpp"
 #include "tarsus/env/gravel/gravel_environment.hpp"
+#include "tarsus/env/fluid/fluid_environment.hpp"
 
 namespace tarsus {
 
@@ -36,10 +37,22 @@ std::unique_ptr<Environment> make_gravel(const EnvironmentOptions& o) {
   return std::make_unique<gravel::GravelEnvironment>(g);
 }
 
+std::unique_ptr<Environment> make_fluid(const EnvironmentOptions& o) {
+  fluid::FluidParams params = o.material.empty()
+                                  ? fluid::fluid_preset("water")
+                                  : fluid::resolve_fluid(o.material, o.material_source);
+  fluid::TankSpec tank;
+  tank.size_x_m = o.container_x_m;
+  tank.size_y_m = o.container_y_m;
+  tank.depth_m = o.container_depth_m;
+  return std::make_unique<fluid::FluidEnvironment>(std::move(params), tank);
+}
+
 const std::vector<std::pair<std::string, Factory>>& factories() {
   static const std::vector<std::pair<std::string, Factory>> all = {
       {"soil", make_soil},
       {"gravel", make_gravel},
+      {"fluid", make_fluid},
   };
   return all;
 }

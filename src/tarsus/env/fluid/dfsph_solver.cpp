@@ -71,8 +71,22 @@ void CellGrid::build(const double* x, const double* y, const double* z, std::siz
   start_[0] = 0;
 }
 
-std::vector<double> akinci_volumes(const std::vector<Vec3>& pts, double support_m) {
+double lattice_sum(double support_m, double spacing_m, bool plane) {
   const CubicSplineKernel kernel(support_m);
+  const int reach = static_cast<int>(std::ceil(support_m / spacing_m));
+  double sum = 0.0;
+  for (int a = -reach; a <= reach; ++a)
+    for (int b = -reach; b <= reach; ++b)
+      for (int c = plane ? 0 : -reach; c <= (plane ? 0 : reach); ++c)
+        sum += kernel.W(spacing_m * std::sqrt(static_cast<double>(a * a + b * b + c * c)));
+  return sum;
+}
+
+std::vector<double> akinci_volumes(const std::vector<Vec3>& pts, double support_m,
+                                   double spacing_m) {
+  const CubicSplineKernel kernel(support_m);
+  const double gamma = lattice_sum(support_m, spacing_m, true) /
+                       lattice_sum(support_m, spacing_m, false);
   std::vector<double> vol(pts.size(), 0.0);
   if (pts.empty()) return vol;
   Vec3 lo = pts[0], hi = pts[0];
@@ -107,7 +121,7 @@ std::vector<double> akinci_volumes(const std::vector<Vec3>& pts, double support_
             if (r2 < h2) sum += kernel.W(std::sqrt(r2));
           }
         }
-    vol[i] = 1.0 / sum;  // sum ≥ W(0) > 0 (self)
+    vol[i] = gamma / sum;  // sum ≥ W(0) > 0 (self)
   }
   return vol;
 }
@@ -116,10 +130,14 @@ std::vector<double> akinci_volumes(const std::vector<Vec3>& pts, double support_
 // DfsphSolver: setup
 
 DfsphSolver::DfsphSolver(const FluidParams& params, const Vec3& domain_lo, const Vec3& domain_hi)
-    : params_(params), kernel_(params.support_factor * params.spacing_m), lo_(domain_lo),
-      hi_(domain_hi) {
-  const double d0 = params_.spacing_m;
-  v0_ = d0 * d0 * d0;
+    : params_(params), kernel_(params.support_factor * params.spacing_m),
+      // The safety net acts at the wall particles' plane (offset behind the fluid's extent).
+      lo_(domain_lo - Vec3::Constant(params.boundary_offset * params.spacing_m)),
+      hi_(domain_hi + Vec3::Constant(params.boundary_offset * params.spacing_m)) {
+  // Particle volume V0 = 1 / Σ_lattice W: a particle inside a cubic lattice of spacing d0
+  // is then exactly at rest density (d0³ would give ρ/ρ0 ≈ 1.15 for H = 2 d0 and the column
+  // would burst at the first step; SPlisHSPlasH uses 0.8·d0³ for the same reason).
+  v0_ = 1.0 / lattice_sum(kernel_.h, params_.spacing_m, false);
   mass_ = params_.density_kg_per_m3 * v0_;
   nu_ = params_.viscosity_pa_s / params_.density_kg_per_m3 + params_.artificial_viscosity_m2_per_s;
   fluid_grid_.init(lo_, hi_, kernel_.h);
@@ -147,7 +165,7 @@ void DfsphSolver::set_fluid(const std::vector<Vec3>& pos) {
 }
 
 void DfsphSolver::set_static_boundary(const std::vector<Vec3>& pos) {
-  const std::vector<double> vol = akinci_volumes(pos, kernel_.h);
+  const std::vector<double> vol = akinci_volumes(pos, kernel_.h, params_.spacing_m);
   n_static_ = pos.size();
   static_x_.resize(n_static_);
   static_y_.resize(n_static_);
@@ -164,7 +182,7 @@ void DfsphSolver::set_static_boundary(const std::vector<Vec3>& pos) {
 void DfsphSolver::set_body(const std::vector<Vec3>& local) {
   if (&local != &body_local_) {
     body_local_ = local;
-    body_vol_ = akinci_volumes(body_local_, kernel_.h);
+    body_vol_ = akinci_volumes(body_local_, kernel_.h, params_.spacing_m);
   }
   const std::size_t n = n_static_ + body_local_.size();
   for (auto* v : {&bx_, &by_, &bz_, &bvx_, &bvy_, &bvz_, &bvol_}) v->assign(n, 0.0);
@@ -470,6 +488,8 @@ void DfsphSolver::non_pressure_forces(double dt) {
   const std::size_t n = px_.size();
   // Laminar viscosity (Morris et al. 1997 / Monaghan 2005): a_i = 2(d+2)ν Σ_j V_j
   // (v_ij·x_ij)/(|x_ij|² + 0.01H²) ∇W_ij, d = 3; boundary terms with v_b (no slip).
+  // Walls and body see the same ν: at d0 = 5 mm their boundary layer is unresolved and
+  // this term stands in for its friction (without it the dam-break front runs ~15 % ahead).
   const double c_visc = 10.0 * nu_;
   const double eps = 0.01 * kernel_.h * kernel_.h;
   const double g = params_.gravity_mps2;

@@ -78,8 +78,15 @@ class CellGrid {
   std::vector<std::int32_t> sorted_;  // (n) point indices by cell, stable
 };
 
-// Akinci 2012 boundary volumes V_b = 1 / Σ_k W(x_b − x_k) over the set's own particles.
-std::vector<double> akinci_volumes(const std::vector<Vec3>& points, double support_m);
+// Σ W(x) over a cubic lattice of the spacing through the origin (plane: its z = 0 layer).
+double lattice_sum(double support_m, double spacing_m, bool plane);
+
+// Akinci 2012 boundary volumes V_b = γ / Σ_k W(x_b − x_k) over the set's own particles,
+// with γ = Σ_plane W / Σ_lattice W so that a flat wall sampled at the fluid spacing gets
+// V_b = V0 and adds exactly the mirrored first fluid layer's density (plain Akinci, γ = 1,
+// over-counts it by ~15 % with a single layer and the fluid starts compressed at walls).
+std::vector<double> akinci_volumes(const std::vector<Vec3>& points, double support_m,
+                                   double spacing_m);
 
 class DfsphSolver {
  public:
@@ -120,6 +127,7 @@ class DfsphSolver {
   double pressure_pa(std::size_t i) const { return params_.density_kg_per_m3 * kappa_sum_[i]; }
   const FluidParams& params() const { return params_; }
   double particle_mass_kg() const { return mass_; }
+  double particle_volume_m3() const { return v0_; }
   double support_m() const { return kernel_.h; }
   // Multiplies every fluid velocity by f (relaxation damping).
   void scale_velocities(double f);

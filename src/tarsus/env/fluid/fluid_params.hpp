@@ -12,7 +12,9 @@ struct FluidParams {
   std::string source;
   double density_kg_per_m3 = 1000.0;       // rest density ρ0
   double viscosity_pa_s = 1.0e-3;          // dynamic viscosity μ (laminar term, ν = μ/ρ0)
-  double artificial_viscosity_m2_per_s = 0.0;  // extra kinematic viscosity for stability
+  // Extra kinematic viscosity (fluid and walls): the smallest value that brings the dam-break
+  // front near Martin & Moyce at d0 = 5 mm (docs/fluid.md); physical ν of water is 1e-6.
+  double artificial_viscosity_m2_per_s = 1.0e-4;
   double spacing_m = 0.005;                // particle spacing d0 (≤ 5 mm, DESIGN §3)
   double support_factor = 2.0;             // kernel support H = support_factor·d0
   double gravity_mps2 = 9.81;
@@ -21,7 +23,9 @@ struct FluidParams {
   double density_tolerance = 1.0e-3;       // mean compression ρ/ρ0 − 1 the density solver accepts
   double divergence_tolerance = 1.0e-3;    // mean Δt·(dρ/dt)/ρ0 the divergence solver accepts
   double max_iterations = 100;             // per solver and step
-  double boundary_offset = 0.5;            // boundary particles sit this·d0 inside the solid
+  // Boundary particles sit this·d0 inside the solid; 0.35 calibrated so the submerged box's
+  // buoyancy matches Archimedes (0.5, the naive value, gives −7.5 %).
+  double boundary_offset = 0.35;
 };
 
 std::vector<std::string> fluid_preset_names();

@@ -25,18 +25,20 @@ std::vector<Vec3> fill_block(const Vec3& lo, const Vec3& hi, double s) {
 
 std::vector<Vec3> sample_box_surface(const Vec3& lo, const Vec3& hi, double s, bool open_top) {
   const Vec3 ext = hi - lo;
-  const int nx = std::max(1, static_cast<int>(std::lround(ext.x() / s)));
-  const int ny = std::max(1, static_cast<int>(std::lround(ext.y() / s)));
-  const int nz = std::max(1, static_cast<int>(std::lround(ext.z() / s)));
+  // A dimension thinner than half a spacing collapses to one layer (a plate is one sheet).
+  const int nx = static_cast<int>(std::lround(ext.x() / s));
+  const int ny = static_cast<int>(std::lround(ext.y() / s));
+  const int nz = static_cast<int>(std::lround(ext.z() / s));
+  auto coord = [](double a, double e, int i, int n) { return n == 0 ? a + 0.5 * e : a + e * i / n; };
   std::vector<Vec3> out;
   for (int k = 0; k <= nz; ++k)
     for (int j = 0; j <= ny; ++j)
       for (int i = 0; i <= nx; ++i) {
-        const bool side = i == 0 || i == nx || j == 0 || j == ny;
-        const bool on = side || k == 0 || (k == nz && !open_top);
+        const bool side = nx == 0 || ny == 0 || i == 0 || i == nx || j == 0 || j == ny;
+        const bool on = side || nz == 0 || k == 0 || (k == nz && !open_top);
         if (!on) continue;
-        out.emplace_back(lo.x() + ext.x() * i / nx, lo.y() + ext.y() * j / ny,
-                         lo.z() + ext.z() * k / nz);
+        out.emplace_back(coord(lo.x(), ext.x(), i, nx), coord(lo.y(), ext.y(), j, ny),
+                         coord(lo.z(), ext.z(), k, nz));
       }
   return out;
 }

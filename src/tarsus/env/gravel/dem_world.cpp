@@ -53,6 +53,7 @@ int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
   wall_hist_.resize(wall_hist_.size() + kWalls * kHist, 0.0f);
   body_hist_.resize(body_hist_.size() + 3, 0.0f);
   ex_.resize(ex_.size() + 6, 0.0);
+  wall_touch_.push_back(1);
   r_max_ = std::max(r_max_, radius_m);
   r_min_ = std::min(r_min_, radius_m);
   clear_pairs();
@@ -315,6 +316,7 @@ void DemWorld::build_neighbour_list() {
   row_count_.assign(col_start_.begin(), col_start_.end() - 1);
   for (int p = 0; p < npairs; ++p) col_pair_[row_count_[pair_j_[p]]++] = p;
 
+  touch_.assign(npairs, 1);  // forces unknown yet: the first pass clears what is open
   pf_.assign(std::size_t(npairs) * 3, 0.0);
   pti_.assign(std::size_t(npairs) * 3, 0.0);
   ptj_.assign(std::size_t(npairs) * 3, 0.0);
@@ -356,10 +358,14 @@ void DemWorld::pair_forces(double dt) {
     const double rs = r_[i] + r_[j];
     const double d2 = dx * dx + dy * dy + dz * dz;
     if (d2 >= rs * rs || d2 == 0.0) {
-      for (int c = 0; c < 3; ++c) { f[c] = 0.0; ti[c] = 0.0; tj[c] = 0.0; }
-      for (int c = 0; c < kHist; ++c) h[c] = 0.0f;
+      if (touch_[p]) {  // clear once when the contact opens
+        for (int c = 0; c < 3; ++c) { f[c] = 0.0; ti[c] = 0.0; tj[c] = 0.0; }
+        for (int c = 0; c < kHist; ++c) h[c] = 0.0f;
+        touch_[p] = 0;
+      }
       continue;
     }
+    touch_[p] = 1;
     const double d = std::sqrt(d2);
     const double n[3] = {dx / d, dy / d, dz / d};
     const double delta = rs - d;
@@ -405,14 +411,18 @@ void DemWorld::wall_forces(double dt) {
     const double r = r_[i];
     double* e = &ex_[6 * std::size_t(i)];
     for (int c = 0; c < 6; ++c) e[c] = 0.0;
+    // Distance from each wall along its inward normal.
+    const double dist[kWalls] = {z_[i] - box_.z_floor, x_[i] - box_.x_min, box_.x_max - x_[i],
+                                 y_[i] - box_.y_min, box_.y_max - y_[i]};
+    if (dist[0] >= r && dist[1] >= r && dist[2] >= r && dist[3] >= r && dist[4] >= r &&
+        !wall_touch_[i])
+      continue;  // the common case: far from every wall, history already clear
+    wall_touch_[i] = 0;
     const double hdt = 0.5 * dt;  // predicted velocities, as in pair_forces
     const double vi[3] = {vx_[i] + hdt * (fx_[i] * inv_m_[i] + gx), vy_[i] + hdt * (fy_[i] * inv_m_[i] + gy),
                           vz_[i] + hdt * (fz_[i] * inv_m_[i] + gz)};
     const double wi[3] = {wx_[i] + hdt * tx_[i] * inv_i_[i], wy_[i] + hdt * ty_[i] * inv_i_[i],
                           wz_[i] + hdt * tz_[i] * inv_i_[i]};
-    // Distance from each wall along its inward normal.
-    const double dist[kWalls] = {z_[i] - box_.z_floor, x_[i] - box_.x_min, box_.x_max - x_[i],
-                                 y_[i] - box_.y_min, box_.y_max - y_[i]};
     static constexpr double normals[kWalls][3] = {
         {0, 0, 1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
     for (int w = 0; w < kWalls; ++w) {
@@ -421,6 +431,7 @@ void DemWorld::wall_forces(double dt) {
         for (int c = 0; c < kHist; ++c) h[c] = 0.0f;
         continue;
       }
+      wall_touch_[i] = 1;
       const double* n = normals[w];
       const double delta = r - dist[w];
       const double rw[3] = {r * wi[0], r * wi[1], r * wi[2]};
@@ -815,6 +826,7 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
   wall_hist_.resize(w * kWalls * kHist);
   body_hist_.assign(3 * w, 0.0f);
   ex_.assign(6 * w, 0.0);
+  wall_touch_.assign(w, 1);
   r_max_ = 0.0; r_min_ = 1e30;
   for (double r : r_) { r_max_ = std::max(r_max_, r); r_min_ = std::min(r_min_, r); }
   old_row_start_.clear();
@@ -842,6 +854,7 @@ void DemWorld::sort_spatially() {
   permute(wall_hist_, kWalls * kHist);
   permute(body_hist_, 3);
   permute(ex_, 6);
+  std::fill(wall_touch_.begin(), wall_touch_.end(), char(1));
   old_row_start_.clear();
   clear_pairs();
 }
@@ -926,6 +939,7 @@ void DemWorld::read_state(std::istream& in) {
   awake_next_ = awake_;
   body_hist_.assign(3 * n, 0.0f);
   ex_.assign(6 * n, 0.0);
+  wall_touch_.assign(n, 1);
   clear_pairs();
   // The loaded list seeds the history carry-over of the first build.
   row_start_ = rs; pair_j_ = pj; hist_ = hs;

@@ -170,6 +170,7 @@ class DemWorld {
   std::vector<double> x_, y_, z_, vx_, vy_, vz_, wx_, wy_, wz_;
   std::vector<double> fx_, fy_, fz_, tx_, ty_, tz_;  // contact force and torque
   std::vector<double> ex_;  // (n × 6) wall + body force and torque of this step
+  std::vector<char> wall_touch_;  // (n) touched a wall last step (history to clear)
   std::vector<double> r_, inv_m_, inv_i_;
   std::vector<double> x0_, y0_, z0_;  // positions at the last list build
   std::vector<char> awake_, awake_next_;
@@ -191,6 +192,7 @@ class DemWorld {
   std::vector<float> old_hist_;
   std::vector<int> row_count_;
   std::vector<double> pf_, pti_, ptj_;  // (P × 3) force on i, torque on i, torque on j
+  std::vector<char> touch_;             // (P) in contact last time it was evaluated
   std::vector<int> active_pairs_;
   bool active_dirty_ = true;
 

@@ -61,7 +61,9 @@ UnloadReloadCheck unload_reload_check(const SoilParams& p, double side_m, double
 
 ShearCheck shear_saturation_check(const SoilParams& p, double side_m, double load_n,
                                   double slip_m, const ScmGridOptions& grid) {
-  ScmTerrain terrain(p, grid);
+  SoilParams base = p;
+  base.lateral_resistance = false;  // the reference is the base shear alone
+  ScmTerrain terrain(base, grid);
   const probes::PlateSinkageOptions o = centred(grid);
   const probes::PlateSample s = probes::plate_sinkage(terrain, side_m, load_n, o);
   BodyState st;

@@ -44,6 +44,7 @@ struct ShearCheck {
 
 // Settles a plate under load_n, then slides it in place (velocity +x, pose fixed, as in a
 // shear box) until the accumulated slip is slip_m; reports the saturated shear force.
+// The lateral term is switched off: the plate's sides would add passive pressure.
 ShearCheck shear_saturation_check(const SoilParams& p, double side_m, double load_n,
                                   double slip_m, const ScmGridOptions& grid = {});
 

@@ -1,0 +1,52 @@
+#pragma once
+// The water environment (DESIGN §3): a relaxed DFSPH tank (tank.hpp, cached) with the leg
+// as kinematic Akinci boundary particles sampled from its mesh surface. One control step
+// of dt is split into equal sub-steps no longer than the CFL step (dt itself when the CFL
+// allows); the wrench is the fluid's impulse on the leg over the control step divided by dt.
+#include <string>
+#include <vector>
+
+#include "tarsus/env/environment.hpp"
+#include "tarsus/env/fluid/dfsph_solver.hpp"
+#include "tarsus/env/fluid/fluid_params.hpp"
+#include "tarsus/env/fluid/tank.hpp"
+
+namespace tarsus::fluid {
+
+struct FluidEnvStats {
+  long long control_steps = 0;
+  long long sub_steps = 0;
+  long long density_iterations = 0;
+  long long divergence_iterations = 0;
+  double simulated_s = 0.0;
+  int escaped = 0;
+  double mean_dt_s() const { return sub_steps ? simulated_s / static_cast<double>(sub_steps) : 0; }
+};
+
+class FluidEnvironment final : public Environment {
+ public:
+  // cache_dir: see relaxed_tank() (empty: default, "-": no cache).
+  FluidEnvironment(FluidParams params, TankSpec tank = {}, std::string cache_dir = {});
+
+  std::string name() const override { return "fluid"; }
+  void set_body(const TriangleMesh& mesh) override;
+  void reset() override;
+  StepStatus step(const BodyState& state, double dt_s, Wrench& wrench) override;
+
+  const DfsphSolver& solver() const { return solver_; }
+  const FluidEnvStats& stats() const { return stats_; }
+  bool tank_from_cache() const { return from_cache_; }
+  const FluidParams& params() const { return params_; }
+  const TankSpec& tank() const { return tank_; }
+
+ private:
+  FluidParams params_;
+  TankSpec tank_;
+  TankScene scene_;
+  std::vector<Vec3> relaxed_;
+  DfsphSolver solver_;
+  FluidEnvStats stats_;
+  bool from_cache_ = false;
+};
+
+}  // namespace tarsus::fluid

@@ -1,0 +1,49 @@
+#include "tarsus/env/fluid/validation.hpp"
+
+#include "tarsus/core/error.hpp"
+#include "tarsus/env/fluid/probes.hpp"
+
+namespace tarsus::fluid {
+
+std::vector<ValidationCase> fluid_validation_cases() {
+  std::vector<ValidationCase> cases;
+  cases.push_back({"fluid/submerged-box", "env", false, [] {
+    const FluidParams p = fluid_preset("water");
+    const SubmergedBoxResult r = submerged_box(p);
+    const double rg = p.density_kg_per_m3 * p.gravity_mps2;
+    return std::vector<ValidationResult>{
+        make_relative_result("fluid/submerged-box/buoyancy", "force_z_n", r.force_z_n,
+                             r.buoyancy_reference_n, 0.03, "Archimedes, ρ g V",
+                             "40 mm cube, top 20 mm deep, d0 = 5 mm"),
+        make_relative_result("fluid/hydrostatic/gradient", "dp_dz_pa_per_m",
+                             r.pressure_gradient_pa_per_m, rg, 0.02, "hydrostatics, ρ g",
+                             "layer means beside the box; max |p − ρgd|/(ρgH) = " +
+                                 format_number(r.max_pressure_error))};
+  }});
+  cases.push_back({"fluid/dam-break", "env", true, [] {
+    const FluidParams p = fluid_preset("water");
+    const DamBreakResult r = dam_break(p);
+    ValidationResult v;
+    v.name = "fluid/dam-break/a=0.1m";
+    v.quantity = "front_Z_max_rel_error_T>=1";
+    v.measured = dam_break_max_error(r, 1.0);
+    v.reference = 0.0;
+    v.error = v.measured;
+    v.tolerance = 0.10;
+    v.pass = v.error <= v.tolerance;
+    v.reference_source = "Martin & Moyce 1952, a = 2.25 in series (REFERENCES.md, Water)";
+    v.note = "max |Z − Z_MM|/Z_MM over samples 1 ≤ T ≤ 3.4";
+    return std::vector<ValidationResult>{v};
+  }});
+  cases.push_back({"fluid/plate-drag", "env", false, [] {
+    const FluidParams p = fluid_preset("water");
+    const PlateDragResult r = plate_drag(p);
+    return std::vector<ValidationResult>{make_relative_result(
+        "fluid/plate-drag/0.3mps", "drag_coefficient", r.drag_coefficient, 1.17, 0.25,
+        "square plate normal to flow, C_d ≈ 1.17 (REFERENCES.md, Water)",
+        "40 mm plate, Re = " + format_number(r.reynolds))};
+  }});
+  return cases;
+}
+
+}  // namespace tarsus::fluid

@@ -1,0 +1,97 @@
+#pragma once
+// Gravel probes (DESIGN §6), used by `tarsus probe --env gravel`, the validation cases and
+// the benchmarks.
+#include <string>
+#include <vector>
+
+#include "tarsus/env/gravel/dem_world.hpp"
+#include "tarsus/env/gravel/gravel_environment.hpp"
+
+namespace tarsus::gravel {
+
+// The bed of shared/anchors/liggghts-gravel-bed.in: a 0.30 × 0.16 m box, ~6 300 spheres of
+// 8 mm (E 5e7, ν 0.3, e 0.3, μ 0.6, no rolling resistance) packed in the region
+// 0.005–0.295 × 0.005–0.155 × 0.005–0.135 m at rest, dt 2e-5, settled for simulated_s.
+struct BedBenchmarkOptions {
+  double simulated_s = 1.0;
+  double dt_s = 2e-5;
+  bool sleep = true;  // our speed lever; false = every grain integrated every step
+};
+struct BedBenchmarkResult {
+  std::size_t particles = 0;
+  double simulated_s = 0.0;
+  double wall_s = 0.0;
+  double cpu_s = 0.0;  // processor time (the one-core cost on a shared machine)
+  long steps = 0;
+  double particle_steps_per_s = 0.0;  // particles × steps / wall_s
+  std::size_t awake_at_end = 0;
+  double kinetic_energy_j = 0.0;
+  DemTimers timers;
+};
+BedBenchmarkResult bed_benchmark(const BedBenchmarkOptions& opts = {});
+
+// A leg-sized box (20 × 20 × 160 mm) moved through the default bed along a stride-like
+// path: the foot tip sweeps x from −0.09 to +0.09 m and z(s) = −0.03 + 0.055·(1 − sin πs)
+// over T = 3 s (DESIGN §3 profile: coxa yaw sweep, femur lift 30°), 1 ms control steps.
+struct StrideResult {
+  int steps = 0;
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
+  double mean_abs_force_n = 0.0;  // mean |F| over the stride
+  double peak_force_n = 0.0;
+  double mean_awake = 0.0;        // mean awake grains per control step
+  std::size_t particles = 0;
+  DemTimers timers;
+};
+StrideResult run_stride(GravelEnvironment& env, int steps = 3000);
+
+// Angle of repose: a column of grains (radius column_radius_m, height column_height_m)
+// released at rest on a rough floor in a wide box, settled until asleep; the angle is
+// the slope of the heap's flank, atan of a least-squares fit of the top height against
+// radius between 20 % and 80 % of the peak height.
+struct ReposeOptions {
+  GravelParams material;
+  double column_radius_m = 0.04;
+  double column_height_m = 0.12;
+  double max_s = 2.5;
+};
+struct ReposeResult {
+  double angle_deg = 0.0;
+  double peak_height_m = 0.0;
+  std::size_t particles = 0;
+  double simulated_s = 0.0;
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
+};
+ReposeResult repose(const ReposeOptions& opts);
+
+}  // namespace tarsus::gravel
+
+namespace tarsus::gravel {
+
+// Resistive force theory (Li, Zhang, Goldman 2013), generic coefficients (N/cm³, ζ = 1).
+// Vertical plate dragged horizontally (β = 90°, γ = 0): α_x = ζ(−C11 + C01 − C−11).
+// Horizontal plate moving down (β = 0, γ = −90°): |α_z| = ζ|A00 + A10 − B11 − B01 − B−11|.
+inline constexpr double kRftAlphaXVerticalPlate = 0.124 + 0.253 - 0.007;          // 0.370
+inline constexpr double kRftAlphaZHorizontalPlate = -(0.206 + 0.169 - 0.212 - 0.358 - 0.055);  // 0.250
+
+// A horizontal square plate (side side_m, 5 mm thick) pushed down at speed_mps to
+// depth_m; ζ from the least-squares slope k of F_z against depth (F_z = α_z·A·z):
+// ζ = k / (α_z·1e6·A).
+struct IntrusionResult {
+  double zeta = 0.0;
+  double slope_n_per_m = 0.0;
+  double force_at_depth_n = 0.0;
+};
+IntrusionResult plate_intrusion(Environment& env, double side_m = 0.04, double depth_m = 0.03,
+                                double speed_mps = 0.02);
+
+// RFT drag of a vertical plate of width w whose lower edge is at depth D: α_x·ζ·w·D²/2.
+inline double rft_vertical_plate_drag_n(double zeta, double width_m, double depth_m) {
+  return kRftAlphaXVerticalPlate * 1e6 * zeta * width_m * depth_m * depth_m / 2.0;
+}
+
+// Least-squares exponent b of F = a·D^b (log–log fit).
+double fit_power_exponent(const std::vector<double>& depth_m, const std::vector<double>& force_n);
+
+}  // namespace tarsus::gravel

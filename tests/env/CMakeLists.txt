@@ -1,0 +1,7 @@
+tarsus_add_tests(env DEPS tarsus::env)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fluid/CMakeLists.txt)
+  add_subdirectory(fluid)  # SPH water tests (owned by the fluid engineer)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gravel/CMakeLists.txt)
+  add_subdirectory(gravel)
+endif()

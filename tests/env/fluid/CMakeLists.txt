@@ -1,0 +1,1 @@
+tarsus_add_tests(env_fluid DEPS tarsus::env)

@@ -1,0 +1,119 @@
+#include "tarsus/env/fluid/dfsph_solver.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tarsus/core/rng.hpp"
+#include "tarsus/env/fluid/particle_sampling.hpp"
+#include "tarsus/env/fluid/tank.hpp"
+
+namespace tarsus::fluid {
+namespace {
+
+TEST(CellGrid, FindsEveryPairCloserThanTheCell) {
+  // Random points (some outside the box: clamped) vs brute force.
+  std::vector<double> x(400), y(400), z(400);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = -0.02 + 0.14 * static_cast<double>((i * 7919) % 1000) / 1000.0;
+    y[i] = 0.1 * static_cast<double>((i * 104729) % 997) / 997.0;
+    z[i] = 0.1 * static_cast<double>((i * 1299709) % 991) / 991.0;
+  }
+  CellGrid g;
+  const double h = 0.015;
+  g.init(Vec3::Zero(), Vec3(0.1, 0.1, 0.1), h);
+  g.build(x.data(), y.data(), z.data(), x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    int ci, cj, ck;
+    g.cell_coords(x[i], y[i], z[i], ci, cj, ck);
+    std::size_t found = 0, brute = 0;
+    for (int k = std::max(0, ck - 1); k <= std::min(g.nz() - 1, ck + 1); ++k)
+      for (int j = std::max(0, cj - 1); j <= std::min(g.ny() - 1, cj + 1); ++j)
+        for (int a = std::max(0, ci - 1); a <= std::min(g.nx() - 1, ci + 1); ++a) {
+          const int c = g.index(a, j, k);
+          for (auto s = g.cell_start(c); s < g.cell_start(c + 1); ++s) {
+            const auto q = static_cast<std::size_t>(g.sorted()[static_cast<std::size_t>(s)]);
+            const double r2 = std::pow(x[i] - x[q], 2) + std::pow(y[i] - y[q], 2) +
+                              std::pow(z[i] - z[q], 2);
+            found += r2 < h * h ? 1 : 0;
+          }
+        }
+    for (std::size_t q = 0; q < x.size(); ++q) {
+      const double r2 =
+          std::pow(x[i] - x[q], 2) + std::pow(y[i] - y[q], 2) + std::pow(z[i] - z[q], 2);
+      brute += r2 < h * h ? 1 : 0;
+    }
+    EXPECT_EQ(found, brute) << i;
+  }
+}
+
+TEST(Akinci, PlaneVolumesAreUniformAndPositive) {
+  FluidParams p;
+  const auto pts = sample_box_surface(Vec3(0, 0, 0), Vec3(0.1, 0.1, 0.05), p.spacing_m, true);
+  const double h = 2.0 * p.spacing_m;
+  const auto vol = akinci_volumes(pts, h, p.spacing_m);
+  for (double v : vol) EXPECT_GT(v, 0.0);
+  // The floor's interior (a flat wall) gets the fluid particle volume V0 = 1/Σ_lattice W.
+  EXPECT_NEAR(*std::max_element(vol.begin(), vol.end()),
+              1.0 / lattice_sum(h, p.spacing_m, false), 1e-12);
+}
+
+// A resting column (5 mm particles, 20 layers) keeps the hydrostatic pressure p = ρ g (H − z).
+TEST(Dfsph, RestingColumnIsHydrostatic) {
+  FluidParams p;
+  const double w = 0.04, hgt = 0.1;
+  const Vec3 lo(-w / 2, -w / 2, 0), hi(w / 2, w / 2, hgt);
+  DfsphSolver s(p, lo, Vec3(w / 2, w / 2, 0.2));
+  s.set_fluid(fill_block(lo, hi, p.spacing_m));
+  s.set_static_boundary(container_walls(p, lo, Vec3(w / 2, w / 2, 0.15)));
+  relax(s, 0.3);
+  for (int i = 0; i < 100; ++i) s.step(1e-3);
+  // Pressure vs depth below the mean top surface, particles away from the top 2 layers.
+  double zmax = -1;
+  for (std::size_t i = 0; i < s.fluid_count(); ++i) zmax = std::max(zmax, s.position(i).z());
+  const double surface = zmax + 0.5 * p.spacing_m;
+  double worst = 0.0;
+  const double pbottom = p.density_kg_per_m3 * p.gravity_mps2 * surface;
+  for (int layer = 3; layer < 19; ++layer) {
+    double sum = 0, zsum = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < s.fluid_count(); ++i) {
+      const double z = s.position(i).z();
+      if (std::abs(z - (layer + 0.5) * p.spacing_m) < 0.4 * p.spacing_m) {
+        sum += s.pressure_pa(i);
+        zsum += z;
+        ++n;
+      }
+    }
+    ASSERT_GT(n, 0);
+    const double pref = p.density_kg_per_m3 * p.gravity_mps2 * (surface - zsum / n);
+    worst = std::max(worst, std::abs(sum / n - pref) / pbottom);
+  }
+  EXPECT_LT(worst, 0.03);
+  EXPECT_EQ(s.last_stats().truncated_neighbours, 0);
+  EXPECT_LT(s.last_stats().max_speed_mps, 0.02);
+}
+
+std::uint64_t dam_break_hash(int threads) {
+  omp_set_num_threads(threads);
+  FluidParams p;
+  p.spacing_m = 0.01;
+  const Vec3 lo(0, 0, 0);
+  DfsphSolver s(p, lo, Vec3(0.3, 0.05, 0.2));
+  s.set_fluid(fill_block(lo, Vec3(0.08, 0.05, 0.12), p.spacing_m));
+  s.set_static_boundary(container_walls(p, lo, Vec3(0.3, 0.05, 0.15)));
+  for (int i = 0; i < 40; ++i) s.step(s.stable_dt());
+  return s.state_hash();
+}
+
+TEST(Dfsph, SameResultForOneAndTwoThreads) {
+  const std::uint64_t a = dam_break_hash(1);
+  const std::uint64_t b = dam_break_hash(2);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(a, b);
+}
+
+}  // namespace
+}  // namespace tarsus::fluid
