@@ -26,6 +26,7 @@ void FluidEnvironment::reset() {
   solver_.set_fluid(relaxed_);
   Vec3 j, l;
   solver_.take_body_impulse(j, l);
+  solver_.reset_stage_times();
   stats_ = {};
 }
 
