@@ -1,0 +1,218 @@
+// tarsus evaluate GENOME.json --env soil [--soil PRESET] [--robot F.toml] [--gait F.toml]
+//                 [--trace F.csv] [--frames DIR] [--frame-every N] [--json]
+// One evaluation (DESIGN §1): shape, FEA screen, one stride in the environment; prints the
+// fitness, τ̄, the environment's part of it, δ and per-joint torque statistics.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "tarsus/core/error.hpp"
+#include "tarsus/core/file_io.hpp"
+#include "tarsus/core/units.hpp"
+#include "tarsus/env/registry.hpp"
+#include "tarsus/genome/genome_json.hpp"
+#include "tarsus/robot/kinematics.hpp"
+#include "tarsus/robot/robot_config.hpp"
+#include "tarsus/sim/evaluate.hpp"
+#include "tarsus/sim/vtk.hpp"
+
+namespace tarsus::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct EvaluateOptions {
+  std::string genome;
+  std::string env = "soil";
+  std::string soil;
+  std::string robot;
+  std::string gait;
+  std::string trace;
+  std::string frames;
+  int frame_every = 100;
+  bool json = false;
+};
+
+// The folder a file will be written into must exist (checked before any work).
+void check_output_folder(const std::string& path, const std::string& flag) {
+  const fs::path parent = fs::absolute(fs::path(path)).parent_path();
+  if (!fs::is_directory(parent)) {
+    throw InputError(flag, "path", "folder '" + parent.string() + "' of '" + path + "' does not exist");
+  }
+}
+
+std::string trace_csv(const StrideResult& s) {
+  std::string out =
+      "t_s,coxa_cmd_rad,femur_cmd_rad,tibia_cmd_rad,coxa_rad,femur_rad,tibia_rad,"
+      "coxa_torque_nm,femur_torque_nm,tibia_torque_nm,force_x_n,force_y_n,force_z_n\n";
+  char buf[512];
+  for (const StrideSample& r : s.trace) {
+    std::snprintf(buf, sizeof buf, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
+                  r.t_s, r.q_cmd_rad[0], r.q_cmd_rad[1], r.q_cmd_rad[2], r.q_rad[0], r.q_rad[1],
+                  r.q_rad[2], r.torque_nm[0], r.torque_nm[1], r.torque_nm[2], r.force_n.x(),
+                  r.force_n.y(), r.force_n.z());
+    out += buf;
+  }
+  return out;
+}
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+void run_evaluate(const EvaluateOptions& opt) {
+  // Everything is read and checked before anything is computed or written.
+  const Genome genome = genome_from_json(read_text_file(opt.genome), opt.genome);
+  EvaluationConfig config;
+  if (!opt.robot.empty()) config.robot = load_leg_model(opt.robot);
+  if (!opt.gait.empty()) config.gait = load_gait(opt.gait);
+  check_gait_against_model(config.gait, config.robot,
+                           opt.robot.empty() ? std::string("--robot (defaults)") : opt.robot);
+  EnvironmentOptions env_options;
+  env_options.material = opt.soil;
+  env_options.material_source = "--soil";
+  std::unique_ptr<Environment> env = make_environment(opt.env, env_options);
+  if (!opt.trace.empty()) check_output_folder(opt.trace, "--trace");
+  if (!opt.frames.empty()) {
+    check_output_folder(opt.frames, "--frames");
+    if (fs::exists(opt.frames) && !fs::is_directory(opt.frames)) {
+      throw InputError("--frames", "path", "'" + opt.frames + "' exists and is not a folder");
+    }
+  }
+
+  // Frames: the tibia pose (and the terrain, if the environment has one) every N steps.
+  std::vector<std::pair<int, Eigen::Isometry3d>> poses;
+  std::vector<std::string> terrain;
+  config.stride.keep_trace = !opt.trace.empty();
+  if (!opt.frames.empty()) {
+    config.stride.frame_every = opt.frame_every;
+    config.stride.on_frame = [&](int step, double, const LegKinematics& k) {
+      poses.emplace_back(step, k.tibia_pose);
+      HeightField hf;
+      terrain.push_back(env->height_field(hf) ? height_field_to_vtp(hf) : std::string());
+    };
+  }
+
+  const GenomeEvaluation ev = evaluate_genome_detailed(genome, config, *env);
+  const EvaluationRecord& r = ev.record;
+
+  if (!opt.trace.empty()) write_file_atomic(opt.trace, trace_csv(ev.stride));
+  if (!opt.frames.empty()) {
+    fs::create_directories(opt.frames);
+    // grid frame → tibia frame, then the posed tibia frame → world.
+    Eigen::Isometry3d grid_to_tibia = Eigen::Isometry3d::Identity();
+    grid_to_tibia.linear() = grid_to_tibia_rotation();
+    grid_to_tibia.translation() = -(grid_to_tibia_rotation() * config.robot.tibia_attach_grid_m);
+    for (std::size_t f = 0; f < poses.size(); ++f) {
+      char name[64];
+      std::snprintf(name, sizeof name, "leg_%05d.vtp", poses[f].first);
+      write_file_atomic(fs::path(opt.frames) / name, mesh_to_vtp(ev.mesh, poses[f].second * grid_to_tibia));
+      if (!terrain[f].empty()) {
+        std::snprintf(name, sizeof name, "terrain_%05d.vtp", poses[f].first);
+        write_file_atomic(fs::path(opt.frames) / name, terrain[f]);
+      }
+    }
+  }
+
+  const StrideResult& s = ev.stride;
+  if (opt.json) {
+    nlohmann::json j;
+    j["genome"] = opt.genome;
+    j["environment"] = opt.env;
+    j["status"] = r.ok() ? "ok" : "rejected";
+    if (!r.ok()) {
+      j["reject_kind"] = r.reject_kind;
+      j["reject_reason"] = r.reject_reason;
+    }
+    j["fitness"] = number_or_null(r.fitness);
+    j["torque_mean_nm"] = r.torque_mean_nm;
+    j["env_torque_mean_nm"] = r.env_torque_mean_nm;
+    j["occupancy_percent"] = r.occupancy_percent;
+    j["voxel_count"] = r.voxel_count;
+    j["tibia_mass_kg"] = ev.tibia.mass_kg;
+    j["fea_screened"] = ev.fea_screened;
+    j["steps"] = s.steps_completed;
+    j["saturated_fraction"] = s.saturated_fraction;
+    j["saturated_time_s"] = s.saturated_fraction * config.gait.period_s;
+    j["max_tracking_error_rad"] = s.max_tracking_error_rad;
+    j["peak_force_n"] = s.peak_force_n;
+    j["mount_height_m"] = s.mount_height_m;
+    nlohmann::json joints = nlohmann::json::object();
+    for (int k = 0; k < kLegJoints; ++k) {
+      const JointTorqueStats& js = r.joints[static_cast<std::size_t>(k)];
+      joints[joint_name(k)] = {{"mean_abs_nm", js.mean_abs_nm},
+                               {"peak_abs_nm", js.peak_abs_nm},
+                               {"saturated_fraction", js.saturated_fraction},
+                               {"saturated_time_s", js.saturated_fraction * config.gait.period_s},
+                               {"max_tracking_error_rad", js.max_tracking_error_rad}};
+    }
+    j["joints"] = joints;
+    j["time_s"] = {{"shape", r.time_shape_s}, {"fea", r.time_fea_s}, {"sim", r.time_sim_s},
+                   {"environment", s.time_env_s}, {"robot", s.time_robot_s}};
+    print(j.dump(2) + "\n");
+    return;
+  }
+  std::ostringstream o;
+  o << "genome        " << opt.genome << "\n";
+  o << "environment   " << opt.env << (opt.soil.empty() ? "" : " (" + opt.soil + ")") << "\n";
+  if (!r.ok()) o << "status        rejected: " << r.reject_kind << " — " << r.reject_reason << "\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "fitness       %.6g\n", r.fitness);
+  o << line;
+  std::snprintf(line, sizeof line, "torque mean   %.6g N·m  (environment alone %.6g N·m)\n",
+                r.torque_mean_nm, r.env_torque_mean_nm);
+  o << line;
+  std::snprintf(line, sizeof line, "occupancy     %.3f %% (%d voxels), tibia %.1f g\n",
+                r.occupancy_percent, r.voxel_count, 1e3 * ev.tibia.mass_kg);
+  o << line;
+  std::snprintf(line, sizeof line, "saturated     %.3f s of %.3f s; max tracking error %.3g mrad\n",
+                s.saturated_fraction * config.gait.period_s, config.gait.period_s,
+                1e3 * s.max_tracking_error_rad);
+  o << line;
+  o << "joint   mean |τ| N·m   peak |τ| N·m   saturated s   max error mrad\n";
+  for (int k = 0; k < kLegJoints; ++k) {
+    const JointTorqueStats& js = r.joints[static_cast<std::size_t>(k)];
+    std::snprintf(line, sizeof line, "%-6s  %13.4f  %13.4f  %12.3f  %14.3f\n", joint_name(k),
+                  js.mean_abs_nm, js.peak_abs_nm, js.saturated_fraction * config.gait.period_s,
+                  1e3 * js.max_tracking_error_rad);
+    o << line;
+  }
+  std::snprintf(line, sizeof line, "time          shape %.3f s, fea %.3f s, stride %.3f s (environment %.3f s)\n",
+                r.time_shape_s, r.time_fea_s, r.time_sim_s, s.time_env_s);
+  o << line;
+  print(o.str());
+}
+
+void setup_evaluate(CLI::App& app) {
+  auto opt = std::make_shared<EvaluateOptions>();
+  CLI::App* sub = app.add_subcommand("evaluate", "Evaluate one genome: shape, FEA screen, one stride");
+  sub->add_option("genome", opt->genome, "Genome JSON file ('-' reads standard input)")
+      ->required()
+      ->type_name("GENOME.json");
+  sub->add_option("--env", opt->env, "Environment (soil, gravel, fluid as built)")->capture_default_str();
+  sub->add_option("--soil", opt->soil, "Soil preset name or preset TOML file (default: the model's)")
+      ->type_name("PRESET");
+  sub->add_option("--robot", opt->robot, "Robot leg TOML (default: configs/robot/flexipod.toml values)")
+      ->type_name("F.toml");
+  sub->add_option("--gait", opt->gait, "Gait TOML (default: configs/gait/study.toml values)")
+      ->type_name("F.toml");
+  sub->add_option("--trace", opt->trace, "Write one CSV row per step")->type_name("F.csv");
+  sub->add_option("--frames", opt->frames, "Write VTK PolyData frames (leg, terrain) into DIR")
+      ->type_name("DIR");
+  sub->add_option("--frame-every", opt->frame_every, "Steps between frames (1 to 100000)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  sub->add_flag("--json", opt->json, "Print a JSON object");
+  sub->callback([opt] { run_evaluate(*opt); });
+}
+
+}  // namespace
+
+TARSUS_COMMAND(30, setup_evaluate);
+
+}  // namespace tarsus::cli

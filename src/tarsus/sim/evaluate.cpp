@@ -1,0 +1,95 @@
+#include "tarsus/sim/evaluate.hpp"
+
+#include <chrono>
+
+#include "tarsus/fea/screen.hpp"
+#include "tarsus/robot/dynamics.hpp"
+#include "tarsus/shape/mass_properties.hpp"
+
+namespace tarsus {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void reject(EvaluationRecord& r, const char* kind, std::string reason) {
+  r.status = EvalStatus::kRejected;
+  r.reject_kind = kind;
+  r.reject_reason = std::move(reason);
+  r.fitness = std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+GenomeEvaluation evaluate_genome_detailed(const Genome& genome, const EvaluationConfig& config,
+                                          Environment& env) {
+  GenomeEvaluation out;
+  EvaluationRecord& r = out.record;
+
+  // Shape: voxels that hang from the top, then the printable surface.
+  auto t0 = Clock::now();
+  VoxelizeResult vox = voxelize(genome, config.voxelize);
+  out.grid = std::move(vox.grid);
+  r.voxel_count = out.grid.count();
+  r.occupancy_percent = out.grid.occupancy_percent();
+  if (r.voxel_count == 0) {
+    r.time_shape_s = since(t0);
+    reject(r, "empty", "no voxel hangs from the top layer");
+    return out;
+  }
+  if (!vox.top_connected_to_bottom) {
+    r.time_shape_s = since(t0);
+    reject(r, "disconnected", "the voxels that hang from the top layer do not reach the bottom layer");
+    return out;
+  }
+  out.mesh = build_surface(out.grid, config.surface).mesh;
+  r.time_shape_s = since(t0);
+  if (out.mesh.empty()) {
+    reject(r, "empty", "the surface mesh has no faces");
+    return out;
+  }
+
+  // FEA screen.
+  t0 = Clock::now();
+  if (config.fea_loads) {
+    const fea::LoadCase loads = fea::load_case_from_environment(*config.fea_loads, out.grid);
+    const fea::ScreenResult screen = fea::screen_leg(out.grid, config.material, loads);
+    out.fea_screened = true;
+    r.time_fea_s = since(t0);
+    if (!screen.survives) {
+      reject(r, "fea_failed", screen.reason);
+      return out;
+    }
+  }
+
+  // Stride.
+  t0 = Clock::now();
+  const LegModel& model = config.robot;
+  const MassProperties mp = model.tibia_mass_from_mesh
+                                ? mass_properties(out.mesh, model.tibia_density_kg_m3)
+                                : mass_properties(out.grid, model.tibia_density_kg_m3);
+  out.tibia = tibia_link_inertia(mp.mass_kg, mp.com_m, mp.inertia_kgm2, model);
+  out.stride = evaluate_stride(out.mesh, out.tibia, model, config.gait, env, config.stride);
+  r.time_sim_s = since(t0);
+  const StrideResult& s = out.stride;
+  r.torque_mean_nm = s.torque_mean_nm;
+  r.env_torque_mean_nm = s.env_torque_mean_nm;
+  r.joints = s.joints;
+  if (!s.ok) {
+    reject(r, "unstable", s.reject_reason);
+    return out;
+  }
+  r.status = EvalStatus::kOk;
+  r.fitness = study_fitness(r.torque_mean_nm, r.occupancy_percent);
+  return out;
+}
+
+EvaluationRecord evaluate_genome(const Genome& genome, const EvaluationConfig& config,
+                                 Environment& env) {
+  return evaluate_genome_detailed(genome, config, env).record;
+}
+
+}  // namespace tarsus

@@ -1,0 +1,51 @@
+#pragma once
+// One evaluation of one genome (DESIGN §1):
+//   genome → voxelize (keeps what hangs from the top) → reject "empty" / "disconnected"
+//   → surface mesh → FEA screen (fea::screen_leg, when the environment's loads are known)
+//   → stride in the environment → EvaluationRecord (fitness = study_fitness(τ̄, δ)).
+// Every failure becomes a rejection with a reason; nothing here throws for a bad leg.
+#include <optional>
+
+#include "tarsus/env/environment.hpp"
+#include "tarsus/fea/load_case.hpp"
+#include "tarsus/fea/material.hpp"
+#include "tarsus/genome/genome.hpp"
+#include "tarsus/robot/gait.hpp"
+#include "tarsus/robot/leg_model.hpp"
+#include "tarsus/shape/surface.hpp"
+#include "tarsus/shape/voxel_grid.hpp"
+#include "tarsus/shape/voxelize.hpp"
+#include "tarsus/sim/evaluation_record.hpp"
+#include "tarsus/sim/stride.hpp"
+
+namespace tarsus {
+
+struct EvaluationConfig {
+  LegModel robot = default_leg_model();
+  Gait gait;
+  VoxelizeOptions voxelize;
+  SurfaceOptions surface;
+  fea::Material material = fea::pla();
+  // FEA screen hook: the environment's conservative loads (fea/load_case.hpp). Unset: the
+  // environment has published no loads yet and the screen is skipped (fea_screened false).
+  std::optional<fea::EnvironmentLoads> fea_loads;
+  StrideOptions stride{.keep_trace = false, .frame_every = 0, .on_frame = {}};
+};
+
+// Everything one evaluation produced (the CLI writes traces and frames from it).
+struct GenomeEvaluation {
+  EvaluationRecord record;
+  VoxelGrid grid;          // what hangs from the top
+  TriangleMesh mesh;       // grid frame, metres
+  LinkInertia tibia;       // tibia frame
+  bool fea_screened = false;
+  StrideResult stride;     // empty when rejected before the stride
+};
+
+GenomeEvaluation evaluate_genome_detailed(const Genome& genome, const EvaluationConfig& config,
+                                          Environment& env);
+
+EvaluationRecord evaluate_genome(const Genome& genome, const EvaluationConfig& config,
+                                 Environment& env);
+
+}  // namespace tarsus

@@ -1,0 +1,18 @@
+#pragma once
+// VTK XML PolyData (.vtp, ASCII) for stride frames: the leg's mesh posed in the world and
+// the terrain's height field (when the environment offers one). ParaView opens a numbered
+// series (frame_0000.vtp, ...) as an animation.
+#include <string>
+
+#include "tarsus/env/environment.hpp"
+#include "tarsus/shape/mesh.hpp"
+
+namespace tarsus {
+
+// The mesh with every vertex mapped by pose.
+std::string mesh_to_vtp(const TriangleMesh& mesh, const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity());
+
+// The height field as a triangulated surface with point data height_m and pressure_pa.
+std::string height_field_to_vtp(const HeightField& field);
+
+}  // namespace tarsus

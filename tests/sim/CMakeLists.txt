@@ -1,0 +1,1 @@
+tarsus_add_tests(sim DEPS tarsus::sim tarsus::genome)
