@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "tarsus/core/error.hpp"
 #include "tarsus/env/gravel/gravel_params.hpp"
 #include "tarsus/env/gravel/validation.hpp"
 
@@ -38,6 +39,18 @@ TEST(GravelConfigs, ShippedPresetsLoad) {
   const GravelParams b =
       load_gravel_file(std::string(TARSUS_SOURCE_DIR) + "/configs/gravel/gravel-8mm-graded.toml");
   EXPECT_EQ(gravel_key_text(b), gravel_key_text(gravel_preset("gravel-8mm-graded")));
+}
+
+}  // namespace
+}  // namespace tarsus::gravel
+
+namespace tarsus::gravel {
+namespace {
+
+TEST(GravelProbes, DispatchRejectsBadInput) {
+  EXPECT_THROW(run_gravel_probe("nope", {}), InputError);
+  EXPECT_THROW(run_gravel_probe("plate-drag", {{"depth_m", 5.0}}), InputError);
+  EXPECT_EQ(gravel_probe_names().size(), 6u);
 }
 
 }  // namespace

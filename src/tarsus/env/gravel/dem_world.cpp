@@ -49,6 +49,7 @@ int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
   inv_i_.push_back(1.0 / (0.4 * m * radius_m * radius_m));
   awake_.push_back(1);
   awake_next_.push_back(1);
+  fixed_.push_back(0);
   quiet_steps_.push_back(0);
   wall_hist_.resize(wall_hist_.size() + kWalls * kHist, 0.0f);
   body_hist_.resize(body_hist_.size() + 3, 0.0f);
@@ -58,6 +59,15 @@ int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
   r_min_ = std::min(r_min_, radius_m);
   clear_pairs();
   return int(x_.size() - 1);
+}
+
+int DemWorld::add_fixed_particle(const Vec3& p, double radius_m) {
+  const int i = add_particle(p, radius_m);
+  fixed_[i] = 1;
+  awake_[i] = 0;
+  awake_next_[i] = 0;
+  clear_pairs();
+  return i;
 }
 
 void DemWorld::set_velocity(std::size_t i, const Vec3& v) {
@@ -645,6 +655,8 @@ void DemWorld::bookkeeping(double dt) {
       if (v2 < vs2 && w2 < vs2) quiet_steps_[i] += interval;
       else quiet_steps_[i] = 0;
       if (quiet_steps_[i] >= quiet_needed && !near_body(i)) next = 0;
+    } else if (fixed_[i]) {
+      next = 0;
     } else {
       bool wake = near_body(i);
       auto check = [&](int j) {
@@ -780,7 +792,7 @@ std::uint64_t DemWorld::state_hash() const {
 }
 
 void DemWorld::wake_all() {
-  std::fill(awake_.begin(), awake_.end(), char(1));
+  for (std::size_t i = 0; i < size(); ++i) awake_[i] = fixed_[i] ? 0 : 1;
   std::fill(quiet_steps_.begin(), quiet_steps_.end(), 0);
   active_dirty_ = true;
   rebuild_active_pairs();
@@ -812,6 +824,7 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
                     &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
       (*a)[w] = (*a)[i];
     awake_[w] = awake_[i];
+    fixed_[w] = fixed_[i];
     quiet_steps_[w] = quiet_steps_[i];
     for (int c = 0; c < kWalls * kHist; ++c)
       wall_hist_[w * kWalls * kHist + c] = wall_hist_[i * kWalls * kHist + c];
@@ -821,7 +834,8 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
                   &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
     a->resize(w);
   awake_.resize(w);
-  awake_next_.assign(w, 1);
+  fixed_.resize(w);
+  awake_next_ = awake_;
   quiet_steps_.resize(w);
   wall_hist_.resize(w * kWalls * kHist);
   body_hist_.assign(3 * w, 0.0f);
@@ -850,6 +864,7 @@ void DemWorld::sort_spatially() {
                   &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
     permute(*a, 1);
   permute(awake_, 1);
+  permute(fixed_, 1);
   permute(quiet_steps_, 1);
   permute(wall_hist_, kWalls * kHist);
   permute(body_hist_, 3);
@@ -937,6 +952,7 @@ void DemWorld::read_state(std::istream& in) {
   for (auto* a : {&fx_, &fy_, &fz_, &tx_, &ty_, &tz_}) a->assign(n, 0.0);
   x0_ = x_; y0_ = y_; z0_ = z_;
   awake_next_ = awake_;
+  fixed_.assign(n, 0);
   body_hist_.assign(3 * n, 0.0f);
   ex_.assign(6 * n, 0.0);
   wall_touch_.assign(n, 1);

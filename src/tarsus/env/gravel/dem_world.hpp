@@ -71,6 +71,8 @@ class DemWorld {
   // Adds a sphere (awake); invalidates the neighbour list. Returns its index.
   int add_particle(const Vec3& position_m, double radius_m,
                    const Vec3& velocity_mps = Vec3::Zero());
+  // A grain that never moves (a rough floor): asleep for good, never woken.
+  int add_fixed_particle(const Vec3& position_m, double radius_m);
   std::size_t size() const { return x_.size(); }
 
   // The kinematic body (mesh in its own frame, metres). Its pose advances with its
@@ -173,7 +175,7 @@ class DemWorld {
   std::vector<char> wall_touch_;  // (n) touched a wall last step (history to clear)
   std::vector<double> r_, inv_m_, inv_i_;
   std::vector<double> x0_, y0_, z0_;  // positions at the last list build
-  std::vector<char> awake_, awake_next_;
+  std::vector<char> awake_, awake_next_, fixed_;
   std::vector<int> quiet_steps_;
   std::vector<int> awake_list_;
   std::vector<float> wall_hist_;  // (n × 5 walls × 6): tangential spring, rolling torque

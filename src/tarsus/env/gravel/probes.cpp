@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "tarsus/core/error.hpp"
 #include "tarsus/core/rng.hpp"
 #include "tarsus/env/probes.hpp"
 
@@ -95,12 +96,17 @@ ReposeResult repose(const ReposeOptions& o) {
   const double half = o.column_radius_m + 2.2 * o.column_height_m + 4 * d;
   DemSettings s;
   s.sleep = true;
-  DemWorld w(dem_material(g), DemBox{-half, half, -half, half, 0.0, o.column_height_m + 4 * d}, s);
+  DemWorld w(dem_material(g), DemBox{-half, half, -half, half, 0.0, o.column_height_m + 6 * d}, s);
   Rng rng(g.seed, 0x7265706fu);
   const double pitch = 1.05 * d;
-  // Rough floor: a layer of grains that never wake (they are outside the pour and
-  // glued by putting them to sleep with a huge quiet count is not possible; instead the
-  // floor layer is a hexagonal carpet that settles first).
+  // Rough floor: a square carpet of fixed grains (pitch d), so the heap cannot slide out
+  // on the smooth wall (standard for repose tests).
+  const double r0 = 0.5 * g.diameter_m;
+  const int nf = int((half - r0) / (2.0 * r0));
+  for (int j = -nf; j <= nf; ++j)
+    for (int i = -nf; i <= nf; ++i) w.add_fixed_particle(Vec3(i * 2.0 * r0, j * 2.0 * r0, r0), r0);
+  const double base = 2.0 * r0;
+  const std::size_t n_fixed = w.size();
   const int nr = int(o.column_radius_m / pitch);
   const int nz = int(o.column_height_m / pitch);
   for (int k = 0; k < nz; ++k)
@@ -110,7 +116,8 @@ ReposeResult repose(const ReposeOptions& o) {
         if (x * x + y * y > o.column_radius_m * o.column_radius_m) continue;
         const double rr = 0.5 * g.diameter_m * (1.0 + g.diameter_spread * rng.uniform(-1.0, 1.0));
         w.add_particle(Vec3(x + rng.uniform(-1e-4, 1e-4) * d / 0.008,
-                            y + rng.uniform(-1e-4, 1e-4) * d / 0.008, 0.5 * pitch + k * pitch),
+                            y + rng.uniform(-1e-4, 1e-4) * d / 0.008,
+                            base + 0.5 * pitch + k * pitch),
                        rr);
       }
   const double dt = g.time_step_s > 0.0 ? g.time_step_s : w.default_time_step_s();
@@ -124,12 +131,13 @@ ReposeResult repose(const ReposeOptions& o) {
   const int nb = int(half / d);
   std::vector<double> top(nb, 0.0);
   double peak = 0.0;
-  for (std::size_t i = 0; i < w.size(); ++i) {
+  for (std::size_t i = n_fixed; i < w.size(); ++i) {
     const Vec3 p = w.position(i);
     const int b = int(std::hypot(p.x(), p.y()) / d);
     if (b >= nb) continue;
-    top[b] = std::max(top[b], p.z() + w.radius(i));
-    peak = std::max(peak, p.z() + w.radius(i));
+    const double h = p.z() + w.radius(i) - base;
+    top[b] = std::max(top[b], h);
+    peak = std::max(peak, h);
   }
   // Least squares of h(r) over bins with 0.2·peak < h < 0.8·peak.
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
@@ -146,7 +154,7 @@ ReposeResult repose(const ReposeOptions& o) {
     r.angle_deg = std::atan(-slope) * 180.0 / std::numbers::pi;
   }
   r.peak_height_m = peak;
-  r.particles = w.size();
+  r.particles = w.size() - n_fixed;
   r.simulated_s = double(k) * dt;
   r.wall_s = now_s() - t0;
   r.cpu_s = cpu_s() - c0;
@@ -196,6 +204,89 @@ double fit_power_exponent(const std::vector<double>& x, const std::vector<double
   }
   if (n < 2) return 0.0;
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+}  // namespace tarsus::gravel
+
+namespace tarsus::gravel {
+
+std::vector<std::string> gravel_probe_names() {
+  return {"settle", "repose", "plate-drag", "intrusion", "bed-benchmark", "stride"};
+}
+
+ProbeValues run_gravel_probe(const std::string& test,
+                             const std::vector<std::pair<std::string, double>>& params,
+                             const std::string& material, const std::string& cache_dir) {
+  auto param = [&](const std::string& key, double def, double lo, double hi) {
+    for (const auto& [k, v] : params)
+      if (k == key) {
+        if (!(v >= lo && v <= hi))
+          throw InputError("--" + key, key,
+                           "value " + format_number(v) + " outside [" + format_number(lo) + ", " +
+                               format_number(hi) + "]");
+        return v;
+      }
+    return def;
+  };
+  GravelEnvironmentOptions eo;
+  eo.bed.material = material.empty() ? gravel_preset("gravel-8mm") : resolve_gravel(material);
+  if (!cache_dir.empty()) eo.cache_dir = cache_dir;
+  ProbeValues out;
+  if (test == "settle") {
+    BedInfo info;
+    load_or_prepare_bed(eo.bed, eo.cache_dir.empty() ? default_cache_dir() : eo.cache_dir, &info,
+                        true);
+    out = {{"particles", double(info.particles)}, {"floor_z_m", info.floor_z_m},
+           {"simulated_s", info.simulated_s}, {"wall_s", info.wall_s}};
+  } else if (test == "repose") {
+    ReposeOptions o;
+    o.material = eo.bed.material;
+    const ReposeResult r = repose(o);
+    out = {{"angle_deg", r.angle_deg}, {"peak_height_m", r.peak_height_m},
+           {"particles", double(r.particles)}, {"simulated_s", r.simulated_s},
+           {"wall_s", r.wall_s}, {"cpu_s", r.cpu_s}};
+  } else if (test == "plate-drag" || test == "intrusion") {
+    GravelEnvironment env(eo);
+    const IntrusionResult in = plate_intrusion(env);
+    if (test == "intrusion") {
+      out = {{"zeta", in.zeta}, {"slope_n_per_m", in.slope_n_per_m},
+             {"force_at_30mm_n", in.force_at_depth_n}};
+    } else {
+      env.reset();
+      probes::PlateDragOptions o;
+      o.depth_m = param("depth_m", 0.03, 0.005, 0.06);
+      o.speed_mps = param("speed_mps", 0.05, 0.005, 0.5);
+      o.width_m = param("width_m", 0.05, 0.01, 0.15);
+      const auto r = probes::plate_drag(env, o);
+      out = {{"mean_drag_n", r.mean_drag_n}, {"mean_lift_n", r.mean_lift_n},
+             {"peak_drag_n", r.peak_drag_n},
+             {"rft_drag_n", rft_vertical_plate_drag_n(in.zeta, o.width_m, o.depth_m)},
+             {"zeta", in.zeta}};
+    }
+  } else if (test == "bed-benchmark") {
+    BedBenchmarkOptions o;
+    o.sleep = param("sleep", 1.0, 0.0, 1.0) != 0.0;
+    o.simulated_s = param("simulated_s", 1.0, 0.001, 10.0);
+    const BedBenchmarkResult r = bed_benchmark(o);
+    out = {{"particles", double(r.particles)}, {"simulated_s", r.simulated_s},
+           {"wall_s", r.wall_s}, {"cpu_s", r.cpu_s},
+           {"particle_steps_per_s", r.particle_steps_per_s},
+           {"awake_at_end", double(r.awake_at_end)}};
+  } else if (test == "stride") {
+    GravelEnvironment env(eo);
+    const StrideResult r = run_stride(env, int(param("steps", 3000, 1, 3000)));
+    out = {{"steps", double(r.steps)}, {"wall_s", r.wall_s}, {"cpu_s", r.cpu_s},
+           {"mean_force_n", r.mean_abs_force_n}, {"peak_force_n", r.peak_force_n},
+           {"mean_awake", r.mean_awake}, {"particles", double(r.particles)},
+           {"pairs_s", r.timers.pairs_s}, {"neighbours_s", r.timers.neighbours_s},
+           {"walls_body_gather_s", r.timers.walls_body_s},
+           {"integrate_s", r.timers.gather_integrate_s}, {"sleep_s", r.timers.bookkeeping_s}};
+  } else {
+    std::string known;
+    for (const auto& n : gravel_probe_names()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("--test", "test", "unknown gravel probe '" + test + "'; known: " + known);
+  }
+  return out;
 }
 
 }  // namespace tarsus::gravel

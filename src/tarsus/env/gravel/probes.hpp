@@ -95,3 +95,24 @@ inline double rft_vertical_plate_drag_n(double zeta, double width_m, double dept
 double fit_power_exponent(const std::vector<double>& depth_m, const std::vector<double>& force_n);
 
 }  // namespace tarsus::gravel
+
+namespace tarsus::gravel {
+
+// One entry point for `tarsus probe --env gravel --test NAME`: runs the named probe and
+// returns its results as (name_with_unit, value) pairs, in print order.
+//   settle         rebuild the default bed's cache        → particles, floor_z_m, simulated_s, wall_s
+//   repose         angle of repose                        → angle_deg, peak_height_m, particles, ...
+//   plate-drag     vertical plate, params depth_m (0.03), speed_mps (0.05), width_m (0.05)
+//                                                          → mean_drag_n, rft_drag_n (with ζ), zeta
+//   intrusion      horizontal plate ζ                     → zeta, slope_n_per_m
+//   bed-benchmark  LIGGGHTS anchor bed, param sleep (1)   → particles, simulated_s, wall_s, cpu_s
+//   stride         one stride of a leg-sized box          → wall_s, cpu_s, mean_force_n, ...
+// material: a preset name or TOML path ("" = gravel-8mm); cache_dir "" = default.
+// Unknown test or parameter → InputError("--test" / "--<param>", ...).
+using ProbeValues = std::vector<std::pair<std::string, double>>;
+ProbeValues run_gravel_probe(const std::string& test,
+                             const std::vector<std::pair<std::string, double>>& params,
+                             const std::string& material = "", const std::string& cache_dir = "");
+std::vector<std::string> gravel_probe_names();
+
+}  // namespace tarsus::gravel

@@ -124,9 +124,9 @@ SoilParams soil_from_toml(const std::string& text, const std::string& source) {
   SoilParams p;
   bool have_base = false;
   if (const toml::node* b = t.get("base")) {
-    const auto s = b->value<std::string>();
-    if (!s) throw InputError(source, "base", "must be a string naming a preset: " + known_names());
-    p = soil_preset(*s, source);
+    if (!b->is_string())
+      throw InputError(source, "base", "must be a string naming a preset: " + known_names());
+    p = soil_preset(*b->value<std::string>(), source);
     have_base = true;
   }
   for (auto&& [key, node] : t) {
@@ -142,23 +142,21 @@ SoilParams soil_from_toml(const std::string& text, const std::string& source) {
     (void)node;
   }
   if (const toml::node* n = t.get("name")) {
-    const auto s = n->value<std::string>();
-    if (!s || s->empty()) throw InputError(source, "name", "must be a non-empty string");
-    p.name = *s;
+    if (!n->is_string() || n->value<std::string>()->empty())
+      throw InputError(source, "name", "must be a non-empty string");
+    p.name = *n->value<std::string>();
   } else if (!have_base) {
     p.name = source;
   }
   if (const toml::node* n = t.get("source")) {
-    const auto s = n->value<std::string>();
-    if (!s) throw InputError(source, "source", "must be a string");
-    p.source = *s;
+    if (!n->is_string()) throw InputError(source, "source", "must be a string");
+    p.source = *n->value<std::string>();
   } else {
     p.source = "user file " + source;
   }
   if (const toml::node* n = t.get("lateral_resistance")) {
-    const auto v = n->value<bool>();
-    if (!v) throw InputError(source, "lateral_resistance", "must be true or false");
-    p.lateral_resistance = *v;
+    if (!n->is_boolean()) throw InputError(source, "lateral_resistance", "must be true or false");
+    p.lateral_resistance = n->value<bool>().value();
   }
   for (const Range& r : kRanges) {
     const toml::node* n = t.get(r.key);
