@@ -1,6 +1,8 @@
 #include "tarsus/core/error.hpp"
 #include "tarsus/run/objective.hpp"
+#include "tarsus/env/registry.hpp"
 #include "tarsus/run/shape_target_objective.hpp"
+#include "tarsus/run/stride_objective.hpp"
 
 namespace tarsus::run {
 
@@ -31,8 +33,13 @@ const ObjectiveEntry& ObjectiveRegistry::get(const std::string& name, const std:
 namespace {
 ObjectiveRegistry make_builtin() {
   ObjectiveRegistry r;
-  // Environments: the soil, gravel and fluid stride evaluations register here once they
-  // exist (sim/). Until then `--env soil` fails with "not available" (exit 2).
+  // Every environment model: one stride per genome (run/stride_objective.hpp).
+  for (const std::string& env : environment_names()) {
+    r.add({env, "one stride of the leg through the " + env + " environment (sim/evaluate)", true,
+           [env](const std::string& config_toml, const std::string& source) {
+             return make_stride_objective_factory(env, config_toml, source);
+           }});
+  }
   r.add({"shape-target",
          "demo/test objective, not an environment: voxel mismatch to a target rod shape",
          false, [](const std::string&, const std::string&) -> ObjectiveFactory {

@@ -1,0 +1,63 @@
+#include "tarsus/run/stride_objective.hpp"
+
+#include <toml++/toml.h>
+
+#include "tarsus/core/error.hpp"
+#include "tarsus/env/registry.hpp"
+#include "tarsus/robot/robot_config.hpp"
+
+namespace tarsus::run {
+
+EvaluationRecord StrideObjective::evaluate(const Genome& genome, const EvalContext&) const {
+  return evaluate_genome(genome, config_, *env_);
+}
+
+namespace {
+
+EnvironmentOptions env_options_from_toml(const std::string& text, const std::string& source) {
+  EnvironmentOptions o;
+  o.material_source = source;
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(source, "env", std::string(e.description()));
+  }
+  const toml::table* env = root["env"].as_table();
+  if (!env) return o;
+  for (const auto& [key, node] : *env) {
+    const std::string k(key.str());
+    if (k == "material") {
+      if (!node.is_string()) throw InputError(source, "env.material", "must be a string");
+      o.material = *node.value<std::string>();
+      o.material_source = source + ": env.material";
+    } else if (k == "grid_spacing_m") {
+      const std::optional<double> v = node.value<double>();
+      if (!v || !(*v >= 0.0005 && *v <= 0.02)) {
+        throw InputError(source, "env.grid_spacing_m", "must be a number in [0.0005, 0.02] m");
+      }
+      o.grid_spacing_m = *v;
+    } else {
+      throw InputError(source, "env." + k, "unknown key (known: material, grid_spacing_m)");
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
+ObjectiveFactory make_stride_objective_factory(const std::string& environment,
+                                               const std::string& config_toml,
+                                               const std::string& source) {
+  EvaluationConfig config;
+  config.robot = leg_model_from_toml(config_toml, source, "robot");
+  config.gait = gait_from_toml(config_toml, source, "gait");
+  check_gait_against_model(config.gait, config.robot, source);
+  const EnvironmentOptions options = env_options_from_toml(config_toml, source);
+  make_environment(environment, options);  // validates the options once, up front
+  return [environment, config, options] {
+    return std::make_unique<StrideObjective>(config, make_environment(environment, options));
+  };
+}
+
+}  // namespace tarsus::run

@@ -1,0 +1,35 @@
+#pragma once
+// The environment objectives ("soil", and any other name make_environment knows): one
+// evaluate_genome (sim/evaluate.hpp) per genome, in the worker's own Environment.
+// Configuration from the run's TOML: [robot] and [gait] (robot/robot_config.hpp, the keys
+// of configs/robot/*.toml and configs/gait/*.toml one level down) and [env]:
+//   material = "dry-sand"      # preset name or preset TOML path (default: the model's)
+//   grid_spacing_m = 0.0025    # terrain grid (soil)
+#include <memory>
+#include <string>
+
+#include "tarsus/env/environment.hpp"
+#include "tarsus/run/objective.hpp"
+#include "tarsus/sim/evaluate.hpp"
+
+namespace tarsus::run {
+
+class StrideObjective : public Objective {
+ public:
+  StrideObjective(EvaluationConfig config, std::unique_ptr<Environment> env)
+      : config_(std::move(config)), env_(std::move(env)) {}
+  EvaluationRecord evaluate(const Genome& genome, const EvalContext& ctx) const override;
+  bool thread_safe() const override { return false; }  // owns a mutable environment
+
+ private:
+  EvaluationConfig config_;
+  std::unique_ptr<Environment> env_;
+};
+
+// Reads [robot], [gait], [env] from the run configuration (InputError naming source and
+// field) and returns a factory making one objective (with its own environment) per worker.
+ObjectiveFactory make_stride_objective_factory(const std::string& environment,
+                                               const std::string& config_toml,
+                                               const std::string& source);
+
+}  // namespace tarsus::run
