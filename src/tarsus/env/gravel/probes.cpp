@@ -246,6 +246,10 @@ ProbeValues run_gravel_probe(const std::string& test,
            {"particles", double(r.particles)}, {"simulated_s", r.simulated_s},
            {"wall_s", r.wall_s}, {"cpu_s", r.cpu_s}};
   } else if (test == "plate-drag" || test == "intrusion") {
+    probes::PlateDragOptions o;  // parameters checked before any work
+    o.depth_m = param("depth_m", 0.03, 0.005, 0.06);
+    o.speed_mps = param("speed_mps", 0.05, 0.005, 0.5);
+    o.width_m = param("width_m", 0.05, 0.01, 0.15);
     GravelEnvironment env(eo);
     const IntrusionResult in = plate_intrusion(env);
     if (test == "intrusion") {
@@ -253,10 +257,6 @@ ProbeValues run_gravel_probe(const std::string& test,
              {"force_at_30mm_n", in.force_at_depth_n}};
     } else {
       env.reset();
-      probes::PlateDragOptions o;
-      o.depth_m = param("depth_m", 0.03, 0.005, 0.06);
-      o.speed_mps = param("speed_mps", 0.05, 0.005, 0.5);
-      o.width_m = param("width_m", 0.05, 0.01, 0.15);
       const auto r = probes::plate_drag(env, o);
       out = {{"mean_drag_n", r.mean_drag_n}, {"mean_lift_n", r.mean_lift_n},
              {"peak_drag_n", r.peak_drag_n},
@@ -273,8 +273,9 @@ ProbeValues run_gravel_probe(const std::string& test,
            {"particle_steps_per_s", r.particle_steps_per_s},
            {"awake_at_end", double(r.awake_at_end)}};
   } else if (test == "stride") {
+    const int steps = int(param("steps", 3000, 1, 3000));
     GravelEnvironment env(eo);
-    const StrideResult r = run_stride(env, int(param("steps", 3000, 1, 3000)));
+    const StrideResult r = run_stride(env, steps);
     out = {{"steps", double(r.steps)}, {"wall_s", r.wall_s}, {"cpu_s", r.cpu_s},
            {"mean_force_n", r.mean_abs_force_n}, {"peak_force_n", r.peak_force_n},
            {"mean_awake", r.mean_awake}, {"particles", double(r.particles)},
