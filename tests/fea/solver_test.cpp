@@ -20,7 +20,7 @@ TEST(Solver, AllMethodsAgree) {
   const StaticResult ref = solve_grid(g, pla(), lc, o);
   ASSERT_TRUE(ref.stats.converged);
   for (SolverMethod m : {SolverMethod::assembled_ic, SolverMethod::assembled_jacobi,
-                         SolverMethod::matrix_free_jacobi}) {
+                         SolverMethod::matrix_free_jacobi, SolverMethod::matrix_free_two_level}) {
     o.method = m;
     o.relative_tolerance = 1e-11;
     const StaticResult r = solve_grid(g, pla(), lc, o);

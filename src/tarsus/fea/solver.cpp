@@ -1,9 +1,11 @@
 #include "tarsus/fea/solver.hpp"
 
+#include <Eigen/Dense>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <bit>
 #include <cmath>
+#include <optional>
 
 #include "tarsus/core/error.hpp"
 
@@ -68,10 +70,79 @@ void matrix_free_product(const VoxelMesh& m, const Matrix24& ke, const Eigen::Ve
     if (m.fixed[n]) y.segment<3>(3 * n).setZero();
 }
 
+// Coarse space of the two-level preconditioner: the lattice is cut into blocks of
+// kAggregate³ nodes and each block's free nodes get its six rigid-body modes, R_n = [I, −[d]×]
+// (d = node − block centre, in voxel edges). A_c = Pᵀ K P is assembled element by element
+// (A_c[a,b] += R_aᵀ K_e,ab R_b) and factorised densely. This is the coarse level of
+// smoothed-aggregation / two-level Schwarz methods (Vaněk, Mandel, Brezina 1996) without the
+// smoothing of P; it captures the slender leg's global bending, which Jacobi alone resolves
+// only after thousands of iterations.
+struct CoarseSpace {
+  static constexpr int kAggregate = 4;
+  std::vector<int> aggregate;               // (n_nodes) block id, −1 for fixed nodes
+  std::vector<Eigen::Matrix<double, 3, 6>> r;  // (n_nodes) rigid-mode rows
+  Eigen::LDLT<Eigen::MatrixXd> a_c;
+  int blocks = 0;
+
+  CoarseSpace(const VoxelMesh& m, const Matrix24& ke) {
+    const int bx = m.nx / kAggregate + 1, bz = m.nz / kAggregate + 1, by = m.ny / kAggregate + 1;
+    std::vector<int> id(static_cast<std::size_t>(bx) * by * bz, -1);
+    std::vector<Eigen::Vector3d> centre;
+    std::vector<int> count;
+    aggregate.assign(m.node_count(), -1);
+    for (int n = 0; n < m.node_count(); ++n) {
+      if (m.fixed[n]) continue;
+      const auto& l = m.node_lattice[n];
+      const std::size_t key = (static_cast<std::size_t>(l[1] / kAggregate) * bz + l[2] / kAggregate) * bx +
+                              l[0] / kAggregate;
+      if (id[key] < 0) {
+        id[key] = blocks++;
+        centre.push_back(Eigen::Vector3d::Zero());
+        count.push_back(0);
+      }
+      aggregate[n] = id[key];
+      centre[id[key]] += Eigen::Vector3d(l[0], l[1], l[2]);
+      ++count[id[key]];
+    }
+    r.assign(m.node_count(), Eigen::Matrix<double, 3, 6>::Zero());
+    for (int n = 0; n < m.node_count(); ++n) {
+      if (aggregate[n] < 0) continue;
+      const auto& l = m.node_lattice[n];
+      const Eigen::Vector3d d = Eigen::Vector3d(l[0], l[1], l[2]) - centre[aggregate[n]] / count[aggregate[n]];
+      r[n].leftCols<3>().setIdentity();
+      r[n].rightCols<3>() << 0, d.z(), -d.y(), -d.z(), 0, d.x(), d.y(), -d.x(), 0;
+    }
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(6 * blocks, 6 * blocks);
+    for (const auto& nodes : m.element_nodes)
+      for (int i = 0; i < 8; ++i) {
+        const int gi = aggregate[nodes[i]];
+        if (gi < 0) continue;
+        for (int j = 0; j < 8; ++j) {
+          const int gj = aggregate[nodes[j]];
+          if (gj < 0) continue;
+          a.block<6, 6>(6 * gi, 6 * gj).noalias() +=
+              r[nodes[i]].transpose() * ke.block<3, 3>(3 * i, 3 * j) * r[nodes[j]];
+        }
+      }
+    a_c.compute(a);
+  }
+
+  // z += P A_c⁻¹ Pᵀ res
+  void add_correction(const Eigen::VectorXd& res, Eigen::VectorXd& z, Eigen::VectorXd& rc) const {
+    rc.setZero(6 * blocks);
+    for (std::size_t n = 0; n < aggregate.size(); ++n)
+      if (aggregate[n] >= 0) rc.segment<6>(6 * aggregate[n]).noalias() += r[n].transpose() * res.segment<3>(3 * n);
+    rc = a_c.solve(rc);
+    for (std::size_t n = 0; n < aggregate.size(); ++n)
+      if (aggregate[n] >= 0) z.segment<3>(3 * n).noalias() += r[n] * rc.segment<6>(6 * aggregate[n]);
+  }
+};
+
 // Preconditioned conjugate gradients (Hestenes–Stiefel 1952; Saad, Iterative Methods for
-// Sparse Linear Systems, Alg. 9.1) with the diagonal of K as preconditioner.
+// Sparse Linear Systems, Alg. 9.1) with the diagonal of K as preconditioner, plus the
+// additive coarse correction when two_level.
 SolveStats matrix_free_pcg(const VoxelMesh& m, const Matrix24& ke, const Eigen::VectorXd& f,
-                           Eigen::VectorXd& u, const SolverOptions& o) {
+                           Eigen::VectorXd& u, const SolverOptions& o, bool two_level) {
   const Eigen::Index n = f.size();
   Eigen::VectorXd inv_diag = Eigen::VectorXd::Zero(n);
   for (const auto& nodes : m.element_nodes)
@@ -93,10 +164,16 @@ SolveStats matrix_free_pcg(const VoxelMesh& m, const Matrix24& ke, const Eigen::
     s.converged = true;
     return s;
   }
-  Eigen::VectorXd r(n), z(n), p(n), q(n);
+  std::optional<CoarseSpace> coarse;
+  if (two_level) coarse.emplace(m, ke);
+  Eigen::VectorXd r(n), z(n), p(n), q(n), rc;
+  const auto precondition = [&] {
+    z = inv_diag.cwiseProduct(r);
+    if (coarse) coarse->add_correction(r, z, rc);
+  };
   matrix_free_product(m, ke, u, q);
   r = b - q;
-  z = inv_diag.cwiseProduct(r);
+  precondition();
   p = z;
   double rz = r.dot(z);
   const double target = o.relative_tolerance * b_norm;
@@ -110,7 +187,7 @@ SolveStats matrix_free_pcg(const VoxelMesh& m, const Matrix24& ke, const Eigen::
     r_norm = r.norm();
     ++it;
     if (r_norm <= target) break;
-    z = inv_diag.cwiseProduct(r);
+    precondition();
     const double rz_new = r.dot(z);
     p = z + (rz_new / rz) * p;
     rz = rz_new;
@@ -128,6 +205,7 @@ std::string to_string(SolverMethod m) {
     case SolverMethod::assembled_ic: return "assembled_ic";
     case SolverMethod::assembled_jacobi: return "assembled_jacobi";
     case SolverMethod::matrix_free_jacobi: return "matrix_free_jacobi";
+    case SolverMethod::matrix_free_two_level: return "matrix_free_two_level";
     case SolverMethod::direct_ldlt: return "direct_ldlt";
   }
   return "?";
@@ -135,11 +213,13 @@ std::string to_string(SolverMethod m) {
 
 SolverMethod solver_method_from_string(const std::string& name, const std::string& source) {
   for (SolverMethod m : {SolverMethod::assembled_ic, SolverMethod::assembled_jacobi,
-                         SolverMethod::matrix_free_jacobi, SolverMethod::direct_ldlt})
+                         SolverMethod::matrix_free_jacobi, SolverMethod::matrix_free_two_level,
+                         SolverMethod::direct_ldlt})
     if (to_string(m) == name) return m;
   throw InputError(source, "solver",
                    "unknown '" + name +
-                       "' (allowed: assembled_ic, assembled_jacobi, matrix_free_jacobi, direct_ldlt)");
+                       "' (allowed: assembled_ic, assembled_jacobi, matrix_free_jacobi, "
+                       "matrix_free_two_level, direct_ldlt)");
 }
 
 SpMat assemble_stiffness(const VoxelMesh& m, const Matrix24& ke,
@@ -221,7 +301,8 @@ SolveStats solve_static(const VoxelMesh& m, const Matrix24& ke, const Eigen::Vec
                         Eigen::VectorXd& u, const SolverOptions& o) {
   const Eigen::Index n_dofs = 3 * static_cast<Eigen::Index>(m.node_count());
   if (u.size() != n_dofs) u = Eigen::VectorXd::Zero(n_dofs);
-  if (o.method == SolverMethod::matrix_free_jacobi) return matrix_free_pcg(m, ke, f, u, o);
+  if (o.method == SolverMethod::matrix_free_jacobi) return matrix_free_pcg(m, ke, f, u, o, false);
+  if (o.method == SolverMethod::matrix_free_two_level) return matrix_free_pcg(m, ke, f, u, o, true);
 
   int n_free = 0;
   const std::vector<int> free_of_node = number_free(m, n_free);

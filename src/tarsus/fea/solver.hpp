@@ -5,9 +5,11 @@
 // storage from a 27-point node stencil (no triplets), or never built (matrix-free:
 // y = Σ_e K_e u_e). The methods are all kept so the choice is measured, not assumed
 // (bench/bench_fea.cpp; docs/fea.md gives the figures):
-//   assembled_ic        — assembled CSR, PCG with incomplete Cholesky (Eigen)  [default]
+//   assembled_ic        — assembled CSR, PCG with incomplete Cholesky (Eigen)
 //   assembled_jacobi    — assembled CSR, PCG with the diagonal (Eigen)
 //   matrix_free_jacobi  — element-by-element products, PCG with the diagonal
+//   matrix_free_two_level — the same plus an additive coarse correction on rigid-body
+//                         modes of 4×4×4-node blocks (solver.cpp)  [default]
 //   direct_ldlt         — sparse LDLᵀ (Eigen SimplicialLDLT), a reference
 #include <string>
 #include <vector>
@@ -20,14 +22,20 @@
 
 namespace tarsus::fea {
 
-enum class SolverMethod { assembled_ic, assembled_jacobi, matrix_free_jacobi, direct_ldlt };
+enum class SolverMethod {
+  assembled_ic,
+  assembled_jacobi,
+  matrix_free_jacobi,
+  matrix_free_two_level,
+  direct_ldlt
+};
 
 std::string to_string(SolverMethod m);
 // Throws InputError(source, "solver", ...) for an unknown name.
 SolverMethod solver_method_from_string(const std::string& name, const std::string& source);
 
 struct SolverOptions {
-  SolverMethod method = SolverMethod::assembled_ic;
+  SolverMethod method = SolverMethod::matrix_free_two_level;
   double relative_tolerance = 1e-8;  // ‖f − K u‖ / ‖f‖ at convergence (PCG)
   int max_iterations = 20000;
 };

@@ -1,0 +1,228 @@
+// tarsus fea (GENOME.json | --voxels V.json) [--load FX,FY,FZ] [--env E] [--export-inp F.inp]
+//            [--material F.toml] [--solver METHOD] [--json]
+// The structural screen of one leg (docs/fea.md): top face fixed, the load on the bottom
+// face (or an environment's load case), failure loop, survives or the reason it does not.
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "command.hpp"
+#include "tarsus/core/error.hpp"
+#include "tarsus/core/file_io.hpp"
+#include "tarsus/fea/calculix.hpp"
+#include "tarsus/fea/screen.hpp"
+#include "tarsus/genome/genome_json.hpp"
+#include "tarsus/shape/connectivity.hpp"
+#include "tarsus/shape/voxelize.hpp"
+
+namespace tarsus::cli {
+
+namespace {
+
+struct FeaOptions {
+  std::string genome;
+  std::string voxels;
+  std::string load;
+  std::string env;
+  std::string export_inp;
+  std::string material;
+  std::string solver = "matrix_free_two_level";
+  bool json = false;
+};
+
+constexpr int kMaxDim = 256;
+
+// {"dims":[nx,ny,nz],"voxel_size_m":h,"occupied":[[i,j,k],...]}, validated fully.
+VoxelGrid voxels_from_json(const std::string& text, const std::string& src) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(src, "", std::string("not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) throw InputError(src, "", "must be a JSON object with dims, voxel_size_m, occupied");
+  for (const auto& [key, value] : j.items()) {
+    if (key != "dims" && key != "voxel_size_m" && key != "occupied")
+      throw InputError(src, key, "unknown field (allowed: dims, voxel_size_m, occupied)");
+  }
+  for (const char* key : {"dims", "voxel_size_m", "occupied"})
+    if (!j.contains(key)) throw InputError(src, key, "missing");
+  const auto& dims = j["dims"];
+  if (!dims.is_array() || dims.size() != 3)
+    throw InputError(src, "dims", "must be an array of 3 integers [nx, ny, nz]");
+  int n[3];
+  for (int a = 0; a < 3; ++a) {
+    const auto& d = dims[a];
+    const std::string f = "dims[" + std::to_string(a) + "]";
+    if (!d.is_number_integer()) throw InputError(src, f, "must be an integer in [1, 256]");
+    const auto v = d.get<std::int64_t>();
+    if (v < 1 || v > kMaxDim)
+      throw InputError(src, f, "value " + std::to_string(v) + " outside [1, 256]");
+    n[a] = static_cast<int>(v);
+  }
+  const auto& hs = j["voxel_size_m"];
+  if (!hs.is_number()) throw InputError(src, "voxel_size_m", "must be a number in (0, 1] metres");
+  const double h = hs.get<double>();
+  if (!(std::isfinite(h) && h > 0.0 && h <= 1.0))
+    throw InputError(src, "voxel_size_m", "value " + format_number(h) + " outside (0, 1] metres");
+  const auto& occ = j["occupied"];
+  if (!occ.is_array()) throw InputError(src, "occupied", "must be an array of [i, j, k] triples");
+  VoxelGrid g(n[0], n[1], n[2], h);
+  for (std::size_t e = 0; e < occ.size(); ++e) {
+    const std::string f = "occupied[" + std::to_string(e) + "]";
+    const auto& v = occ[e];
+    if (!v.is_array() || v.size() != 3) throw InputError(src, f, "must be an array of 3 integers [i, j, k]");
+    int c[3];
+    for (int a = 0; a < 3; ++a) {
+      const std::string fa = f + "[" + std::to_string(a) + "]";
+      if (!v[a].is_number_integer())
+        throw InputError(src, fa, "must be an integer in [0, " + std::to_string(n[a] - 1) + "]");
+      const auto x = v[a].get<std::int64_t>();
+      if (x < 0 || x >= n[a])
+        throw InputError(src, fa, "value " + std::to_string(x) + " outside [0, " + std::to_string(n[a] - 1) +
+                                      "] (dims[" + std::to_string(a) + "] = " + std::to_string(n[a]) + ")");
+      c[a] = static_cast<int>(x);
+    }
+    if (g.at(c[0], c[1], c[2])) throw InputError(src, f, "duplicate voxel");
+    g.set(c[0], c[1], c[2], true);
+  }
+  return g;
+}
+
+Vec3 parse_load(const std::string& s) {
+  std::vector<double> v;
+  std::stringstream ss(s);
+  std::string part;
+  while (std::getline(ss, part, ',')) {
+    std::size_t used = 0;
+    double x = 0;
+    try {
+      x = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != part.size() || !std::isfinite(x))
+      throw InputError("--load", "", "'" + s + "' is not three finite numbers FX,FY,FZ (newtons)");
+    v.push_back(x);
+  }
+  if (v.size() != 3 || (!s.empty() && s.back() == ','))
+    throw InputError("--load", "", "'" + s + "' is not three finite numbers FX,FY,FZ (newtons)");
+  return Vec3(v[0], v[1], v[2]);
+}
+
+// TODO(env): environment presets will carry their FEA loads (fea::EnvironmentLoads, made by
+// strides of random legs). Until they do, no environment has a load case.
+std::optional<fea::EnvironmentLoads> environment_loads(const std::string& /*name*/) { return std::nullopt; }
+
+void run_fea(const FeaOptions& o) {
+  // 1. Inputs, all validated before anything is computed or written.
+  if (o.genome.empty() == o.voxels.empty())
+    throw InputError("fea", "", "give exactly one input: GENOME.json or --voxels V.json");
+  if (o.load.empty() == o.env.empty())
+    throw InputError("fea", "", "give exactly one load: --load FX,FY,FZ or --env E");
+  const fea::SolverMethod method = fea::solver_method_from_string(o.solver, "--solver");
+  const fea::Material material = o.material.empty() ? fea::pla() : fea::load_material(o.material);
+  VoxelGrid grid;
+  if (!o.voxels.empty()) {
+    grid = voxels_from_json(read_text_file(o.voxels), o.voxels);
+  } else {
+    grid = voxelize_raw(genome_from_json(read_text_file(o.genome), o.genome));
+  }
+  fea::LoadCase loads;
+  if (!o.load.empty()) {
+    loads.name = "--load";
+    loads.bottom_force_n = parse_load(o.load);
+  } else {
+    const auto env = environment_loads(o.env);
+    if (!env)
+      throw InputError("--env", o.env,
+                       "no FEA load case for environment '" + o.env +
+                           "' yet (the environment presets do not carry fea loads; docs/fea.md); "
+                           "use --load FX,FY,FZ");
+    loads = fea::load_case_from_environment(*env, grid);
+  }
+
+  // 2. Screen.
+  fea::ScreenOptions so;
+  so.solver.method = method;
+  so.solver.relative_tolerance = 1e-8;
+  const auto t0 = std::chrono::steady_clock::now();
+  const fea::ScreenResult r = fea::screen_leg(grid, material, loads, so);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // 3. Outputs.
+  if (!o.export_inp.empty()) {
+    const VoxelGrid kept = keep_top_connected(grid);
+    const fea::VoxelMesh mesh = fea::build_voxel_mesh(kept);
+    write_file_atomic(o.export_inp,
+                      fea::calculix_deck(mesh, fea::assemble_loads(loads, mesh, kept), material,
+                                         o.genome.empty() ? o.voxels : o.genome));
+  }
+  if (o.json) {
+    nlohmann::json j;
+    j["survives"] = r.survives;
+    j["reason"] = r.reason;
+    j["max_displacement_m"] = r.max_displacement_m;
+    j["max_von_mises_pa"] = r.max_von_mises_pa;
+    j["tensile_strength_pa"] = material.tensile_strength_pa;
+    j["failed_elements"] = r.failed_elements;
+    j["failed_layer_range"] = r.failed_layer_min < 0 ? nlohmann::json(nullptr)
+                                                     : nlohmann::json::array({r.failed_layer_min, r.failed_layer_max});
+    j["input_voxels"] = r.input_voxels;
+    j["floating_voxels_removed"] = r.floating_voxels_removed;
+    j["detached_voxels"] = r.detached_voxels;
+    j["elements"] = r.elements;
+    j["nodes"] = r.nodes;
+    j["rounds"] = r.rounds;
+    j["solver"] = o.solver;
+    j["solver_iterations"] = r.solver_iterations;
+    j["time_s"] = seconds;
+    print(j.dump(2) + "\n");
+    return;
+  }
+  std::ostringstream s;
+  s << "elements " << r.elements << ", nodes " << r.nodes << " (" << r.input_voxels
+    << " voxels, " << r.floating_voxels_removed << " not connected to the top removed)\n"
+    << "max_displacement_m " << r.max_displacement_m << "\n"
+    << "max_von_mises_pa " << r.max_von_mises_pa << " (strength " << material.tensile_strength_pa << ")\n"
+    << "failed_elements " << r.failed_elements;
+  if (r.failed_layer_min >= 0) s << " in layers j = " << r.failed_layer_min << ".." << r.failed_layer_max;
+  s << "\nsurvives " << (r.survives ? "yes" : "no") << "\n";
+  if (!r.reason.empty()) s << "reason: " << r.reason << "\n";
+  print(s.str());
+}
+
+void setup_fea(CLI::App& app) {
+  auto opt = std::make_shared<FeaOptions>();
+  CLI::App* sub = app.add_subcommand("fea", "Structural screen of one leg (voxel hexahedra, PLA)");
+  sub->add_option("genome", opt->genome, "Genome JSON file ('-' reads stdin)")->type_name("GENOME.json");
+  sub->add_option("--voxels", opt->voxels,
+                  "Voxel JSON {\"dims\":[nx,ny,nz],\"voxel_size_m\":h,\"occupied\":[[i,j,k],...]}")
+      ->type_name("V.json");
+  sub->add_option("--load", opt->load,
+                  "Force in newtons on the bottom face, split equally over its nodes")
+      ->type_name("FX,FY,FZ");
+  sub->add_option("--env", opt->env, "Use the environment's FEA load case")->type_name("E");
+  sub->add_option("--export-inp", opt->export_inp, "Write the model as a CalculiX deck")
+      ->type_name("F.inp");
+  sub->add_option("--material", opt->material, "Material TOML (default: PLA, configs/material/pla.toml)")
+      ->type_name("F.toml");
+  sub->add_option("--solver", opt->solver,
+                  "matrix_free_two_level (default), matrix_free_jacobi, assembled_jacobi, assembled_ic, "
+                  "direct_ldlt")
+      ->type_name("METHOD");
+  sub->add_flag("--json", opt->json, "Print a JSON object");
+  sub->callback([opt] { run_fea(*opt); });
+}
+
+}  // namespace
+
+TARSUS_COMMAND(25, setup_fea);
+
+}  // namespace tarsus::cli
