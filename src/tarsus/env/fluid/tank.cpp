@@ -28,7 +28,10 @@ std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
 }  // namespace
 
 std::vector<Vec3> container_walls(const FluidParams& p, const Vec3& lo, const Vec3& hi) {
-  const double off = p.boundary_offset * p.spacing_m;
+  // Walls always sit ½ d0 behind the wall plane, one spacing from the first lattice layer
+  // (the calibrated boundary_offset is for bodies; closer walls start the fill compressed).
+  (void)p.boundary_offset;
+  const double off = 0.5 * p.spacing_m;
   return sample_box_surface(lo - Vec3::Constant(off), hi + Vec3(off, off, 0.0), p.spacing_m,
                             /*open_top=*/true);
 }
