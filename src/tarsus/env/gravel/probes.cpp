@@ -97,8 +97,8 @@ ReposeResult repose(const ReposeOptions& o) {
   DemSettings s;
   s.sleep = true;
   DemWorld w(dem_material(g), DemBox{-half, half, -half, half, 0.0, o.column_height_m + 6 * d}, s);
+  w.settings().sleep_time_s = 0.05;  // a heap creeps: freeze only what is clearly at rest
   Rng rng(g.seed, 0x7265706fu);
-  const double pitch = 1.05 * d;
   // Rough floor: a square carpet of fixed grains (pitch d), so the heap cannot slide out
   // on the smooth wall (standard for repose tests).
   const double r0 = 0.5 * g.diameter_m;
@@ -107,19 +107,25 @@ ReposeResult repose(const ReposeOptions& o) {
     for (int i = -nf; i <= nf; ++i) w.add_fixed_particle(Vec3(i * 2.0 * r0, j * 2.0 * r0, r0), r0);
   const double base = 2.0 * r0;
   const std::size_t n_fixed = w.size();
-  const int nr = int(o.column_radius_m / pitch);
-  const int nz = int(o.column_height_m / pitch);
-  for (int k = 0; k < nz; ++k)
-    for (int j = -nr; j <= nr; ++j)
-      for (int i = -nr; i <= nr; ++i) {
-        const double x = i * pitch, y = j * pitch;
-        if (x * x + y * y > o.column_radius_m * o.column_radius_m) continue;
-        const double rr = 0.5 * g.diameter_m * (1.0 + g.diameter_spread * rng.uniform(-1.0, 1.0));
-        w.add_particle(Vec3(x + rng.uniform(-1e-4, 1e-4) * d / 0.008,
-                            y + rng.uniform(-1e-4, 1e-4) * d / 0.008,
-                            base + 0.5 * pitch + k * pitch),
-                       rr);
-      }
+  // Loose random column (random sequential addition at ~0.26 solid fraction): a lattice
+  // column is artificially stable under friction and rolling resistance; a loose one
+  // collapses grain by grain, like a pour.
+  const double vol = std::numbers::pi * o.column_radius_m * o.column_radius_m * o.column_height_m;
+  const double vg = std::numbers::pi / 6.0 * g.diameter_m * g.diameter_m * g.diameter_m;
+  const int target = int(0.26 * vol / vg);
+  std::vector<Vec3> placed;
+  for (int tries = 0; int(placed.size()) < target && tries < 200 * target; ++tries) {
+    const double rr = o.column_radius_m - 0.5 * d;
+    const Vec3 p(rng.uniform(-rr, rr), rng.uniform(-rr, rr),
+                 base + 0.5 * d + rng.uniform(0.0, o.column_height_m - d));
+    if (p.x() * p.x() + p.y() * p.y() > rr * rr) continue;
+    bool free = true;
+    for (const Vec3& q : placed)
+      if ((p - q).squaredNorm() < 1.02 * d * d) { free = false; break; }
+    if (!free) continue;
+    placed.push_back(p);
+    w.add_particle(p, 0.5 * g.diameter_m * (1.0 + g.diameter_spread * rng.uniform(-1.0, 1.0)));
+  }
   const double dt = g.time_step_s > 0.0 ? g.time_step_s : w.default_time_step_s();
   const long n = std::lround(o.max_s / dt);
   long k = 0;

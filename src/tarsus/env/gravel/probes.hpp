@@ -45,14 +45,15 @@ struct StrideResult {
 };
 StrideResult run_stride(GravelEnvironment& env, int steps = 3000);
 
-// Angle of repose: a column of grains (radius column_radius_m, height column_height_m)
-// released at rest on a rough floor in a wide box, settled until asleep; the angle is
+// Angle of repose: a loose random column of grains (radius column_radius_m, height
+// column_height_m) released at rest on a rough floor (fixed grains) in a wide box, settled
+// until asleep; the angle is
 // the slope of the heap's flank, atan of a least-squares fit of the top height against
 // radius between 20 % and 80 % of the peak height.
 struct ReposeOptions {
   GravelParams material;
   double column_radius_m = 0.04;
-  double column_height_m = 0.12;
+  double column_height_m = 0.20;  // loose column (solid fraction 0.26)
   double max_s = 2.5;
 };
 struct ReposeResult {
