@@ -1,6 +1,7 @@
 #include "tarsus/env/soil/scm_terrain.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "tarsus/core/error.hpp"
@@ -89,7 +90,8 @@ void ScmTerrain::set_body(const TriangleMesh& mesh) {
   tarea_.assign(nt, 0.0), tzmin_.assign(nt, 0.0);
 }
 
-// Stage 1: vertices to world; per-triangle unit normal, area and lowest z.
+// Stage 1: vertices to world; per-triangle lowest z, and unit normal and area of the
+// triangles that reach below z = 0 (the rest are skipped by every later stage).
 void ScmTerrain::transform(const BodyState& state) {
   const Mat3 r = state.pose.linear();
   const Vec3 t = state.pose.translation();
@@ -103,6 +105,8 @@ void ScmTerrain::transform(const BodyState& state) {
   const std::size_t nt = ta_.size();
   for (std::size_t k = 0; k < nt; ++k) {
     const auto a = sz(ta_[k]), b = sz(tb_[k]), c = sz(tc_[k]);
+    tzmin_[k] = std::min({wz_[a], wz_[b], wz_[c]});
+    if (tzmin_[k] >= 0.0) continue;  // above the original surface: no later stage reads it
     const double ux = wx_[b] - wx_[a], uy = wy_[b] - wy_[a], uz = wz_[b] - wz_[a];
     const double vx = wx_[c] - wx_[a], vy = wy_[c] - wy_[a], vz = wz_[c] - wz_[a];
     const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
@@ -112,7 +116,6 @@ void ScmTerrain::transform(const BodyState& state) {
     tny_[k] = ny * inv;
     tnz_[k] = nz * inv;
     tarea_[k] = 0.5 * len;
-    tzmin_[k] = std::min({wz_[a], wz_[b], wz_[c]});
   }
 }
 
@@ -369,12 +372,29 @@ void ScmTerrain::lateral(const BodyState& state, Wrench& wrench) {
 StepStatus ScmTerrain::step(const BodyState& state, double dt_s, Wrench& wrench) {
   wrench = Wrench{};
   ++step_index_;
-  transform(state);
-  rasterize();
-  classify();
-  patches();
-  forces(state, dt_s, wrench);
-  if (params_.lateral_resistance) lateral(state, wrench);
+  if (profiling_) {
+    using clock = std::chrono::steady_clock;
+    auto t0 = clock::now();
+    auto lap = [&t0](double& acc) {
+      const auto t1 = clock::now();
+      acc += std::chrono::duration<double>(t1 - t0).count();
+      t0 = t1;
+    };
+    transform(state), lap(times_.transform_s);
+    rasterize(), lap(times_.rasterize_s);
+    classify(), lap(times_.classify_s);
+    patches(), lap(times_.patches_s);
+    forces(state, dt_s, wrench), lap(times_.forces_s);
+    if (params_.lateral_resistance) lateral(state, wrench), lap(times_.lateral_s);
+    ++times_.steps;
+  } else {
+    transform(state);
+    rasterize();
+    classify();
+    patches();
+    forces(state, dt_s, wrench);
+    if (params_.lateral_resistance) lateral(state, wrench);
+  }
   StepStatus st;
   if (!wrench.force_n.allFinite() || !wrench.torque_nm.allFinite()) {
     st.ok = false;

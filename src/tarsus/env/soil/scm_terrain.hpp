@@ -41,6 +41,13 @@ struct ScmStepStats {
   double contact_area_m2 = 0.0;
 };
 
+// Accumulated wall time per stage (seconds), when profiling is on.
+struct ScmStageTimes {
+  double transform_s = 0, rasterize_s = 0, classify_s = 0, patches_s = 0, forces_s = 0,
+         lateral_s = 0;
+  long steps = 0;
+};
+
 class ScmTerrain final : public Environment {
  public:
   ScmTerrain(SoilParams params, ScmGridOptions grid = {});
@@ -64,6 +71,9 @@ class ScmTerrain final : public Environment {
   double height_m(int k) const { return -s_plastic_[static_cast<std::size_t>(k)]; }
   double max_plastic_sinkage_m() const;
   double total_plastic_volume_m3() const;
+  // Stage timing (steady_clock around each stage); off by default.
+  void set_profiling(bool on) { profiling_ = on; }
+  const ScmStageTimes& stage_times() const { return times_; }
 
  private:
   void transform(const BodyState& state);
@@ -106,6 +116,8 @@ class ScmTerrain final : public Environment {
   Vec3 origin_ = Vec3::Zero();
 
   ScmStepStats stats_;
+  bool profiling_ = false;
+  ScmStageTimes times_;
 };
 
 }  // namespace tarsus::soil
