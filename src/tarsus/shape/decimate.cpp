@@ -47,7 +47,7 @@ class Simplifier {
       : pos_(m.vertices), tri_(m.triangles), alive_(m.triangles.size(), 1),
         faces_of_(m.vertices.size()), quadric_(m.vertices.size(), Quadric{}),
         stamp_(m.vertices.size(), 0), cos_max_(std::cos(opt.max_normal_deviation_deg * std::numbers::pi / 180.0)),
-        target_(opt.target_faces), live_faces_(m.triangles.size()) {
+        target_(opt.target_faces), live_faces_(m.triangles.size()), lock_top_(opt.lock_top_plane) {
     for (std::size_t f = 0; f < tri_.size(); ++f) {
       const auto& t = tri_[f];
       const Vec3 n = (pos_[t[1]] - pos_[t[0]]).cross(pos_[t[2]] - pos_[t[0]]);
@@ -104,6 +104,8 @@ class Simplifier {
 
   bool legal(int u, int v) {
     if (dead_vertex(u) || dead_vertex(v)) return false;
+    // A vertex on the locked plane y = 0 may only merge into another one on it.
+    if (lock_top_ && pos_[u].y() == 0.0 && pos_[v].y() != 0.0) return false;
     // Faces on the edge and their opposite vertices.
     int shared = 0;
     std::array<int, 2> opposite{-1, -1};
@@ -205,6 +207,7 @@ class Simplifier {
   double cos_max_;
   std::size_t target_;
   std::size_t live_faces_;
+  bool lock_top_;
   std::priority_queue<Candidate, std::vector<Candidate>, std::greater<>> heap_;
   std::vector<int> scratch_, nu_, nv_, common_, ring_;
 };

@@ -24,6 +24,9 @@ namespace tarsus {
 struct DecimateOptions {
   std::size_t target_faces = 0;
   double max_normal_deviation_deg = 60.0;
+  // Vertices with y == 0 exactly (the leg's mounting face) only collapse into vertices
+  // that also have y == 0, so the face stays where the bracket and the joint axis are.
+  bool lock_top_plane = true;
 };
 
 // Returns the simplified mesh (unused vertices removed). Stops early when no legal

@@ -225,6 +225,31 @@ TriangleMesh triangulate(const PolySurface& s) {
   return m;
 }
 
+// Moves every vertex along its (area-weighted) normal by δ = (V_target − V)/A, twice:
+// first order in δ, the volume changes by A·δ. Vertices on y = 0 move within the plane.
+void restore_volume(TriangleMesh& m, double target_volume) {
+  std::vector<Vec3> normal(m.vertices.size());
+  for (int pass = 0; pass < 4; ++pass) {
+    std::fill(normal.begin(), normal.end(), Vec3::Zero());
+    double volume = 0.0, area = 0.0;
+    for (const auto& t : m.triangles) {
+      const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+      const Vec3 n = (b - a).cross(c - a);  // twice the area, outward
+      volume += a.dot(b.cross(c)) / 6.0;
+      area += 0.5 * n.norm();
+      for (int q = 0; q < 3; ++q) normal[t[q]] += n;
+    }
+    if (area <= 0.0) return;
+    const double delta = (target_volume - volume) / area;
+    for (std::size_t v = 0; v < m.vertices.size(); ++v) {
+      Vec3 n = normal[v];
+      if (m.vertices[v].y() == 0.0) n.y() = 0.0;
+      const double len = n.norm();
+      if (len > 0.0) m.vertices[v] += (delta / len) * n;
+    }
+  }
+}
+
 }  // namespace
 
 TriangleMesh cuberille_surface(const VoxelGrid& grid) { return triangulate(build_polygons(grid)); }
@@ -246,6 +271,7 @@ SurfaceResult build_surface(const VoxelGrid& grid, const SurfaceOptions& opt) {
     res.mesh = std::move(tri);
   }
   res.faces_after_decimation = res.mesh.triangles.size();
+  if (opt.restore_volume) restore_volume(res.mesh, static_cast<double>(grid.count()));
   const double h = grid.voxel_size_m();
   for (Vec3& p : res.mesh.vertices) p *= h;
   return res;

@@ -15,7 +15,11 @@
 // 3. Quads split into triangles, then quadric-error decimation (decimate.hpp: the rules of
 //    OpenMesh's DecimaterT + ModQuadricT + ModNormalFlippingT, about 50× faster) to
 //    keep_fraction of the faces; the link condition keeps the surface a closed manifold.
-// 4. Scaled to metres in the grid frame (see voxel_grid.hpp).
+// 4. Volume restoration: Taubin smoothing keeps the volume within ~2 %, but collapsing
+//    edges of the rounded surface onto existing vertices cuts its convex parts (−5 to
+//    −45 % on thin legs), so every vertex is moved along its normal by
+//    δ = (V_voxels − V)/area (four passes); mesh and voxel mass properties then agree.
+// 5. Scaled to metres in the grid frame (see voxel_grid.hpp).
 #include <cstddef>
 
 #include "tarsus/shape/mesh.hpp"
@@ -29,6 +33,7 @@ struct SurfaceOptions {
   double taubin_mu = -0.53;            // |μ| slightly > λ: pass-band k_PB ≈ 0.1
   double keep_fraction = 0.10;         // decimation keeps 10 % of the faces (DESIGN §2)
   double max_normal_deviation_deg = 60.0;  // per collapse (ModNormalFlippingT)
+  bool restore_volume = true;          // offset along normals back to the voxel volume
   bool decimate = true;
   bool use_openmesh = false;           // OpenMesh DecimaterT instead of decimate_quadric
 };
