@@ -12,7 +12,10 @@
 #include "command.hpp"
 #include "tarsus/analysis/validation.hpp"
 #include "tarsus/core/validation.hpp"
+#include "tarsus/env/fluid/validation.hpp"
+#include "tarsus/env/gravel/validation.hpp"
 #include "tarsus/env/validation.hpp"
+#include "tarsus/env/gravel/validation.hpp"
 #include "tarsus/fea/validation.hpp"
 
 namespace tarsus::cli {
@@ -30,6 +33,7 @@ std::vector<ValidationCase> all_cases() {
   };
   add(fea::fea_validation_cases());
   add(env_validation_cases());
+  add(gravel::gravel_validation_cases());
   add(analysis_validation_cases());
   // gravel and fluid cases go here when those modules exist.
   return cases;
