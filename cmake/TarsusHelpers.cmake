@@ -33,7 +33,8 @@ function(tarsus_add_module name)
 endfunction()
 
 # tarsus_add_tests(MODULE DEPS ...): one GoogleTest executable per *_test.cpp in the
-# current folder, named test_<module>_<file>, labelled with the module.
+# current folder, named test_<module>_<file>, labelled with the module (and `slow` for
+# *_slow_test.cpp files).
 function(tarsus_add_tests module)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -47,7 +48,13 @@ function(tarsus_add_tests module)
       TARSUS_BINARY="$<TARGET_FILE:tarsus>"
       TARSUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     tarsus_target_settings(${exe})
-    gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
+    # Files named *_slow_test.cpp hold long physics checks: label `slow`, left out of the
+    # default run (ctest -LE slow) and run with scripts/test.sh -L slow.
+    if(stem MATCHES "_slow_test$")
+      gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow;${module}" TIMEOUT 3600)
+    else()
+      gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
+    endif()
     # Only the CLI tests need the binary; module tests must build even when another
     # module (and so the binary) is broken.
     if(module STREQUAL "cli")
