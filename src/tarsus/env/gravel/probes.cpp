@@ -28,6 +28,7 @@ BedBenchmarkResult bed_benchmark(const BedBenchmarkOptions& o) {
   m.rolling_friction = 0.0;
   DemSettings s;
   s.sleep = o.sleep;
+  s.skin_m = o.skin_m;
   DemWorld w(m, DemBox{0.0, 0.30, 0.0, 0.16, 0.0, 0.14}, s);
   // 30 × 15 × 14 jittered lattice in the anchor's insertion region (LIGGGHTS packs 6 242).
   Rng rng(32452867);
