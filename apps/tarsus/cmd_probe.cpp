@@ -8,6 +8,7 @@
 
 #include "command.hpp"
 #include "tarsus/core/error.hpp"
+#include "tarsus/env/gravel/probes.hpp"
 #include "tarsus/env/probes.hpp"
 #include "tarsus/env/registry.hpp"
 #include "tarsus/env/soil/bekker.hpp"
@@ -22,6 +23,7 @@ struct ProbeOptions {
   double plate_size_m = 0.10, load_n = 100.0;
   double depth_m = 0.03, speed_mps = 0.05, width_m = 0.05, distance_m = 0.10;
   double grid_spacing_m = 0.0025;
+  std::string material;  // gravel: preset name or .toml ("" = gravel-8mm)
   bool json = false;
 };
 
@@ -39,7 +41,27 @@ std::string fmt(double v) {
   return os.str();
 }
 
+// Gravel probes (env/gravel/probes.hpp): settle, repose, plate-drag, intrusion,
+// bed-benchmark, stride.
+void run_gravel(const ProbeOptions& o) {
+  std::vector<std::pair<std::string, double>> params;
+  if (o.test == "plate-drag")
+    params = {{"depth_m", o.depth_m}, {"speed_mps", o.speed_mps}, {"width_m", o.width_m}};
+  const auto values = gravel::run_gravel_probe(o.test, params, o.material);
+  nlohmann::json j;
+  j["env"] = o.env;
+  j["test"] = o.test;
+  std::ostringstream human;
+  human << "probe " << o.test << " in gravel\n";
+  for (const auto& [k, v] : values) {
+    j[k] = v;
+    human << "  " << k << std::string(k.size() < 22 ? 22 - k.size() : 1, ' ') << fmt(v) << "\n";
+  }
+  print(o.json ? j.dump(2) + "\n" : human.str());
+}
+
 void run_probe(const ProbeOptions& o) {
+  if (o.env == "gravel") return run_gravel(o);
   if (o.test != "plate-sinkage" && o.test != "plate-drag")
     throw InputError("--test", "test", "unknown probe '" + o.test +
                                            "'; known: plate-sinkage, plate-drag");
@@ -137,6 +159,9 @@ void setup(CLI::App& app) {
   cmd->add_option("--width", o->width_m, "plate width across the motion, m (plate-drag)");
   cmd->add_option("--distance", o->distance_m, "drag distance, m (plate-drag)");
   cmd->add_option("--grid-spacing", o->grid_spacing_m, "terrain grid spacing, m (soil)");
+  cmd->add_option("--material", o->material,
+                  "gravel preset or .toml (gravel; tests: settle, repose, plate-drag, intrusion, "
+                  "bed-benchmark, stride)");
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->callback([o] { run_probe(*o); });
 }
