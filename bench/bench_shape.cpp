@@ -62,3 +62,4 @@ void BM_SurfaceOpenMeshDecimater(benchmark::State& state) {
 BENCHMARK(BM_SurfaceOpenMeshDecimater)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 }  // namespace
+BENCHMARK_MAIN();
