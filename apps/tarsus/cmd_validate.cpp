@@ -15,7 +15,6 @@
 #include "tarsus/env/fluid/validation.hpp"
 #include "tarsus/env/gravel/validation.hpp"
 #include "tarsus/env/validation.hpp"
-#include "tarsus/env/gravel/validation.hpp"
 #include "tarsus/fea/validation.hpp"
 
 namespace tarsus::cli {
