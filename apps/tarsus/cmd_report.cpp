@@ -1,0 +1,53 @@
+// tarsus report RUN_DIR... -o DIR [--threads T] [--json]
+// A self-contained HTML report (analysis/report.hpp, docs/report.md): fitness plots with
+// standard-error bands, the cross-evaluation and morphology tables, a three.js viewer of
+// the best legs. Open DIR/index.html in a browser; no network needed.
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "tarsus/analysis/compare.hpp"
+#include "tarsus/analysis/experiment_data.hpp"
+#include "tarsus/analysis/report.hpp"
+
+namespace tarsus::cli {
+
+namespace {
+
+struct ReportOptions {
+  std::vector<std::string> run_dirs;
+  std::string out;
+  int threads = 0;
+  bool json = false;
+};
+
+void setup_report(CLI::App& app) {
+  auto o = std::make_shared<ReportOptions>();
+  CLI::App* sub = app.add_subcommand("report", "Write an HTML report with plots, tables and a 3D leg viewer");
+  sub->add_option("run_dirs", o->run_dirs, "Run directories (experiments or single runs)")
+      ->required()->type_name("RUN_DIR...");
+  sub->add_option("-o,--out", o->out, "Output folder (created; index.html + assets/ + legs/)")
+      ->required()->type_name("DIR");
+  sub->add_option("--threads", o->threads, "Evaluation threads for the cross table, 0 = all cores")
+      ->type_name("T")->check(CLI::NonNegativeNumber);
+  sub->add_flag("--json", o->json, "Print what was written as JSON");
+  sub->callback([o] {
+    analysis::check_report_assets(analysis::default_web_dir());
+    const auto data = analysis::load_experiment(o->run_dirs);
+    const auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads);
+    const int files = analysis::write_report(c, data, o->out, analysis::default_web_dir());
+    const std::string index = o->out + "/index.html";
+    if (o->json)
+      print(nlohmann::json{{"out", o->out}, {"index", index}, {"files", files}}.dump(2) + "\n");
+    else
+      print("report: " + index + " (" + std::to_string(files) + " files)\n");
+  });
+}
+
+}  // namespace
+
+TARSUS_COMMAND(80, setup_report);
+
+}  // namespace tarsus::cli

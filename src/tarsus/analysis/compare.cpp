@@ -1,0 +1,163 @@
+#include "tarsus/analysis/compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "tarsus/analysis/json_util.hpp"
+
+namespace tarsus::analysis {
+
+namespace {
+// Final (last generation) value of a metric for every repeat of env.
+std::vector<double> final_values(const ExperimentData& data, const std::string& env, const std::string& metric) {
+  std::vector<double> out;
+  for (int i : data.of_env(env)) {
+    const auto& s = data.repeats[i].stats.back();
+    out.push_back(metric == "best" ? s.best : metric == "mean" ? s.mean : s.worst);
+  }
+  return out;
+}
+
+std::vector<double> finite_only(const std::vector<double>& v) {
+  std::vector<double> out;
+  for (double x : v) if (std::isfinite(x)) out.push_back(x);
+  return out;
+}
+
+nlohmann::json mean_se_json(const MeanSe& m) {
+  return {{"n", m.n}, {"mean", json_number(m.mean)}, {"se", json_number(m.se)}};
+}
+}  // namespace
+
+std::vector<FitnessCurves> fitness_curves(const ExperimentData& data, double tolerance_fraction) {
+  std::vector<FitnessCurves> out;
+  for (const auto& env : data.environments) {
+    FitnessCurves c;
+    c.env = env;
+    const auto idx = data.of_env(env);
+    std::map<int, std::vector<const evo::GenerationStats*>> by_gen;
+    for (int i : idx)
+      for (const auto& s : data.repeats[i].stats) by_gen[s.generation].push_back(&s);
+    std::vector<double> mean_best;
+    for (const auto& [g, list] : by_gen) {
+      std::vector<double> b, m, w;
+      for (const auto* s : list) {
+        b.push_back(s->best);
+        m.push_back(s->mean);
+        w.push_back(s->worst);
+      }
+      c.generation.push_back(g);
+      c.best.push_back(mean_se(b));
+      c.mean.push_back(mean_se(m));
+      c.worst.push_back(mean_se(w));
+      mean_best.push_back(c.best.back().mean);
+    }
+    const int ci = convergence_index(mean_best, tolerance_fraction);
+    c.convergence_generation = ci >= 0 ? c.generation[ci] : -1;
+    for (int i : idx) {
+      std::vector<double> series;
+      for (const auto& s : data.repeats[i].stats) series.push_back(s.best);
+      const int k = convergence_index(series, tolerance_fraction);
+      c.repeat_convergence.push_back(k >= 0 ? data.repeats[i].stats[k].generation : -1);
+    }
+    c.final_best = mean_se(final_values(data, env, "best"));
+    c.final_mean = mean_se(final_values(data, env, "mean"));
+    c.final_worst = mean_se(final_values(data, env, "worst"));
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::vector<EnvironmentTest> final_fitness_tests(const ExperimentData& data) {
+  std::vector<EnvironmentTest> out;
+  const auto& envs = data.environments;
+  for (const char* metric : {"best", "mean", "worst"})
+    for (std::size_t a = 0; a < envs.size(); ++a)
+      for (std::size_t b = a + 1; b < envs.size(); ++b) {
+        const auto x = finite_only(final_values(data, envs[a], metric));
+        const auto y = finite_only(final_values(data, envs[b], metric));
+        if (x.empty() || y.empty()) continue;
+        out.push_back({metric, envs[a], envs[b], mann_whitney_u(x, y)});
+      }
+  return out;
+}
+
+Comparison compare(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
+                   const MorphologyOptions& opt) {
+  Comparison c;
+  c.environments = data.environments;
+  c.curves = fitness_curves(data);
+  c.tests = final_fitness_tests(data);
+  c.cross = cross_evaluate(data, lookup, threads);
+  c.morphology = analyse_morphology(data, opt);
+  return c;
+}
+
+nlohmann::json to_json(const FitnessCurves& c) {
+  auto series = [](const std::vector<MeanSe>& v) {
+    nlohmann::json m = nlohmann::json::array(), s = nlohmann::json::array(), n = nlohmann::json::array();
+    for (const auto& x : v) {
+      m.push_back(json_number(x.mean));
+      s.push_back(json_number(x.se));
+      n.push_back(x.n);
+    }
+    return nlohmann::json{{"mean", m}, {"se", s}, {"n", n}};
+  };
+  return {{"env", c.env},
+          {"generation", c.generation},
+          {"best", series(c.best)},
+          {"mean", series(c.mean)},
+          {"worst", series(c.worst)},
+          {"convergence_generation", c.convergence_generation},
+          {"repeat_convergence_generation", c.repeat_convergence},
+          {"final", {{"best", mean_se_json(c.final_best)}, {"mean", mean_se_json(c.final_mean)},
+                     {"worst", mean_se_json(c.final_worst)}}}};
+}
+
+nlohmann::json to_json(const Comparison& c) {
+  nlohmann::json curves = nlohmann::json::array();
+  for (const auto& x : c.curves) curves.push_back(to_json(x));
+  nlohmann::json tests = nlohmann::json::array();
+  for (const auto& t : c.tests)
+    tests.push_back({{"metric", t.metric}, {"a", t.env_a}, {"b", t.env_b}, {"u", t.result.u},
+                     {"p", t.result.p}, {"method", to_string(t.result.method_used)},
+                     {"significant", t.result.p < 0.05}});
+  return {{"environments", c.environments},
+          {"convergence_definition", "first generation after which the mean best fitness stays within 1% of its final value"},
+          {"fitness", curves},
+          {"final_fitness_tests", tests},
+          {"cross", to_json(c.cross)},
+          {"morphology", to_json(c.morphology)}};
+}
+
+std::string to_text(const Comparison& c) {
+  std::ostringstream s;
+  char buf[160];
+  s << "Fitness (final generation, mean ± se over repeats; lower is better) and convergence\n";
+  std::snprintf(buf, sizeof buf, "  %-12s %-8s %-20s %-20s %-20s %s\n", "env", "repeats", "best", "mean",
+                "worst", "converged at gen (mean best within 1%)");
+  s << buf;
+  for (const auto& x : c.curves) {
+    std::snprintf(buf, sizeof buf, "  %-12s %-8d %-20s %-20s %-20s %d\n", x.env.c_str(),
+                  static_cast<int>(x.repeat_convergence.size()),
+                  format_mean_se(x.final_best.mean, x.final_best.se).c_str(),
+                  format_mean_se(x.final_mean.mean, x.final_mean.se).c_str(),
+                  format_mean_se(x.final_worst.mean, x.final_worst.se).c_str(), x.convergence_generation);
+    s << buf;
+  }
+  if (!c.tests.empty()) {
+    s << "Mann-Whitney U between environments (final fitness, two-sided; * p < 0.05)\n";
+    for (const auto& t : c.tests) {
+      std::snprintf(buf, sizeof buf, "  %-6s %-10s vs %-10s U = %-6g p = %.4g%s\n", t.metric.c_str(),
+                    t.env_a.c_str(), t.env_b.c_str(), t.result.u, t.result.p, t.result.p < 0.05 ? " *" : "");
+      s << buf;
+    }
+  }
+  s << "\n" << to_text(c.cross) << "\n" << to_text(c.morphology);
+  return s.str();
+}
+
+}  // namespace tarsus::analysis

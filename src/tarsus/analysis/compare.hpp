@@ -1,0 +1,58 @@
+#pragma once
+// `tarsus compare`: one summary of an experiment (DESIGN §2 "Analysis reported by the
+// study"): fitness curves per environment, convergence, Mann–Whitney tests between
+// environments of the final best / mean / worst fitness, the cross-evaluation table and
+// the morphology tables.
+//
+// Convergence point of an environment: the first generation after which the mean (over
+// repeats) best fitness stays within 1 % of its final value (summary_stats.hpp
+// convergence_index); given per repeat too. The "converged" fitness of a repeat is its
+// last generation's best, mean and worst (over the valid survivors).
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "tarsus/analysis/cross_evaluation.hpp"
+#include "tarsus/analysis/experiment_data.hpp"
+#include "tarsus/analysis/mann_whitney.hpp"
+#include "tarsus/analysis/morphology.hpp"
+#include "tarsus/analysis/summary_stats.hpp"
+
+namespace tarsus::analysis {
+
+// Per generation, across the repeats of one environment that reached it.
+struct FitnessCurves {
+  std::string env;
+  std::vector<int> generation;
+  std::vector<MeanSe> best, mean, worst;
+  int convergence_generation = -1;        // of the mean best curve
+  std::vector<int> repeat_convergence;    // per repeat (of_env order)
+  MeanSe final_best, final_mean, final_worst;
+};
+
+std::vector<FitnessCurves> fitness_curves(const ExperimentData& data, double tolerance_fraction = 0.01);
+
+struct EnvironmentTest {
+  std::string metric;  // "best", "mean", "worst" (final generation)
+  std::string env_a, env_b;
+  MannWhitneyResult result;  // two-sided, x = env_a's repeats
+};
+
+std::vector<EnvironmentTest> final_fitness_tests(const ExperimentData& data);
+
+struct Comparison {
+  std::vector<std::string> environments;
+  std::vector<FitnessCurves> curves;
+  std::vector<EnvironmentTest> tests;
+  CrossTable cross;
+  Morphology morphology;
+};
+
+Comparison compare(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
+                   const MorphologyOptions& opt = {});
+
+nlohmann::json to_json(const FitnessCurves& c);
+nlohmann::json to_json(const Comparison& c);
+std::string to_text(const Comparison& c);
+
+}  // namespace tarsus::analysis

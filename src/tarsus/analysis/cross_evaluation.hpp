@@ -1,0 +1,61 @@
+#pragma once
+// Cross-evaluation (DESIGN §2): the best leg of every repeat is evaluated in every
+// environment present in the given runs; the table holds, per (origin, environment), the
+// mean fitness ± standard error over the origin's repeats, and in each column the
+// Mann–Whitney U test of the diagonal cell (legs evolved there) against every other cell.
+//
+// - Evaluating in environment E uses the configuration of the first run directory that
+//   evolved in E (its [robot], [gait], [env] sections), so a column compares legs under
+//   exactly the conditions E's own legs were evolved in.
+// - The diagonal is not re-evaluated: it is the stored fitness of the best leg.
+// - Rejected legs (e.g. an FEA failure under another environment's loads) have fitness
+//   +inf: they are left out of the mean, counted in n_rejected, and rank worst in the
+//   Mann–Whitney test (replaced by one value above every finite one, so they tie).
+// - Cache: every cross evaluation is stored in the origin run's store, table
+//   cross_evaluations (docs/analysis.md), keyed by the leg (env, repeat, birth), the target
+//   environment and a hash of the target configuration; re-running reads it back.
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tarsus/analysis/experiment_data.hpp"
+#include "tarsus/analysis/mann_whitney.hpp"
+#include "tarsus/analysis/summary_stats.hpp"
+#include "tarsus/run/objective.hpp"
+
+namespace tarsus::analysis {
+
+// Makes the objective factory for an environment name and a run configuration.
+using ObjectiveLookup = std::function<run::ObjectiveFactory(
+    const std::string& env, const std::string& config_toml, const std::string& source)>;
+// The objectives built into this binary (run/objective_registry).
+ObjectiveLookup builtin_objective_lookup();
+
+struct CrossCell {
+  std::string origin, target;
+  std::vector<double> fitness;  // (origin repeats) +inf when rejected
+  int n_rejected = 0;
+  MeanSe stats;                 // over the valid ones
+  bool diagonal = false;
+  std::optional<MannWhitneyResult> vs_diagonal;       // two-sided
+  std::optional<MannWhitneyResult> vs_diagonal_less;  // H1: the diagonal's fitness is lower
+};
+
+struct CrossTable {
+  std::vector<std::string> environments;
+  std::vector<std::vector<CrossCell>> cells;  // [origin][target]
+  int evaluated = 0;  // evaluations run now
+  int cached = 0;     // read from the stores
+};
+
+CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& lookup, int threads);
+
+nlohmann::json to_json(const CrossTable& t);
+std::string to_text(const CrossTable& t);
+
+// FNV-1a 64-bit of a text, as 16 hex digits (the configuration key of the cache).
+std::string fnv1a_hex(const std::string& text);
+
+}  // namespace tarsus::analysis

@@ -1,0 +1,156 @@
+#include "tarsus/analysis/morphology.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "tarsus/analysis/json_util.hpp"
+#include "tarsus/analysis/voxel_similarity.hpp"
+#include "tarsus/shape/voxelize.hpp"
+
+namespace tarsus::analysis {
+
+EnvAverages env_averages(const Matrix& m, const std::vector<std::string>& env_of,
+                         const std::vector<std::string>& environments) {
+  const std::size_t ne = environments.size();
+  EnvAverages out;
+  out.cell.assign(ne, std::vector<MeanSe>(ne));
+  for (std::size_t e = 0; e < ne; ++e)
+    for (std::size_t f = 0; f < ne; ++f) {
+      std::vector<double> v;
+      for (std::size_t i = 0; i < m.size(); ++i)
+        for (std::size_t j = 0; j < m.size(); ++j) {
+          if (env_of[i] != environments[e] || env_of[j] != environments[f]) continue;
+          if (e == f && j <= i) continue;  // within: unordered pairs of distinct legs
+          v.push_back(m[i][j]);
+        }
+      out.cell[e][f] = mean_se(v);
+    }
+  return out;
+}
+
+Morphology analyse_morphology(const ExperimentData& data, const MorphologyOptions& opt) {
+  Morphology m;
+  m.environments = data.environments;
+  const std::size_t n = data.repeats.size();
+  std::vector<VoxelGrid> grids;
+  std::vector<ReebGraph> graphs;
+  for (const auto& r : data.repeats) {
+    m.labels.push_back(r.label());
+    m.env_of.push_back(r.env);
+    VoxelGrid g = voxelize(r.best.genome).grid;
+    m.voxel_counts.push_back(g.count());
+    TriangleMesh mesh = g.count() > 0 ? build_surface(g, opt.surface).mesh : TriangleMesh{};
+    graphs.push_back(mesh.empty() ? ReebGraph{} : build_reeb_graph(mesh, opt.reeb));
+    m.meshes.push_back(std::move(mesh));
+    grids.push_back(std::move(g));
+  }
+  for (const auto& e : m.environments) {
+    std::vector<double> counts;
+    for (std::size_t i = 0; i < n; ++i)
+      if (m.env_of[i] == e) counts.push_back(m.voxel_counts[i]);
+    m.voxel_count_by_env.push_back(mean_se(counts));
+  }
+  m.agreement_percent.assign(n, std::vector<double>(n, 100.0));
+  m.jaccard.assign(n, std::vector<double>(n, 1.0));
+  m.reeb.assign(n, std::vector<double>(n, 1.0));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const VoxelSimilarity s = voxel_similarity(grids[i], grids[j]);
+      m.agreement_percent[i][j] = m.agreement_percent[j][i] = s.agreement_percent;
+      m.jaccard[i][j] = m.jaccard[j][i] = s.jaccard;
+      const bool both = !graphs[i].levels.empty() && !graphs[j].levels.empty();
+      const double sim = both ? reeb_similarity(graphs[i], graphs[j], opt.reeb.weight_area) : 0.0;
+      m.reeb[i][j] = m.reeb[j][i] = sim;
+    }
+  m.agreement_avg = env_averages(m.agreement_percent, m.env_of, m.environments);
+  m.jaccard_avg = env_averages(m.jaccard, m.env_of, m.environments);
+  m.reeb_avg = env_averages(m.reeb, m.env_of, m.environments);
+  return m;
+}
+
+namespace {
+
+nlohmann::json averages_json(const EnvAverages& a, const std::vector<std::string>& envs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t e = 0; e < envs.size(); ++e)
+    for (std::size_t f = e; f < envs.size(); ++f) {
+      const MeanSe& c = a.cell[e][f];
+      out.push_back({{"a", envs[e]}, {"b", envs[f]}, {"kind", e == f ? "within" : "between"},
+                     {"pairs", c.n}, {"mean", json_number(c.mean)}, {"se", json_number(c.se)}});
+    }
+  return out;
+}
+
+nlohmann::json matrix_json(const Matrix& m) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& row : m) out.push_back(json_numbers(row));
+  return out;
+}
+
+void averages_text(std::ostringstream& s, const char* title, const EnvAverages& a,
+                   const std::vector<std::string>& envs) {
+  char buf[96];
+  s << title << "\n";
+  std::snprintf(buf, sizeof buf, "  %-14s ", "");
+  s << buf;
+  for (const auto& e : envs) {
+    std::snprintf(buf, sizeof buf, "%-22s", e.c_str());
+    s << buf;
+  }
+  s << "\n";
+  for (std::size_t e = 0; e < envs.size(); ++e) {
+    std::snprintf(buf, sizeof buf, "  %-14s ", envs[e].c_str());
+    s << buf;
+    for (std::size_t f = 0; f < envs.size(); ++f) {
+      std::snprintf(buf, sizeof buf, "%-22s", format_mean_se(a.cell[e][f].mean, a.cell[e][f].se).c_str());
+      s << buf;
+    }
+    s << "\n";
+  }
+}
+
+}  // namespace
+
+nlohmann::json to_json(const Morphology& m) {
+  nlohmann::json counts = nlohmann::json::array();
+  for (std::size_t e = 0; e < m.environments.size(); ++e) {
+    std::vector<int> c;
+    for (std::size_t i = 0; i < m.labels.size(); ++i)
+      if (m.env_of[i] == m.environments[e]) c.push_back(m.voxel_counts[i]);
+    counts.push_back({{"env", m.environments[e]}, {"counts", c},
+                      {"mean", json_number(m.voxel_count_by_env[e].mean)},
+                      {"se", json_number(m.voxel_count_by_env[e].se)}});
+  }
+  return {{"legs", m.labels},
+          {"leg_env", m.env_of},
+          {"voxel_counts", counts},
+          {"agreement_percent", {{"definition", "100 * cells where both legs agree (both full or both empty) / all grid cells"},
+                                 {"matrix", matrix_json(m.agreement_percent)},
+                                 {"averages", averages_json(m.agreement_avg, m.environments)}}},
+          {"jaccard", {{"definition", "|A and B| / |A or B| over full voxels"},
+                       {"matrix", matrix_json(m.jaccard)},
+                       {"averages", averages_json(m.jaccard_avg, m.environments)}}},
+          {"reeb", {{"definition", "Hilaga et al. 2001 multiresolution Reeb graph SIM, 0-1, SIM(M,M) = 1"},
+                    {"matrix", matrix_json(m.reeb)},
+                    {"averages", averages_json(m.reeb_avg, m.environments)}}}};
+}
+
+std::string to_text(const Morphology& m) {
+  std::ostringstream s;
+  s << "Morphology of the best legs\n";
+  s << "Occupied voxels (mean ± se over repeats):\n";
+  char buf[96];
+  for (std::size_t e = 0; e < m.environments.size(); ++e) {
+    std::snprintf(buf, sizeof buf, "  %-12s %s (n=%d)\n", m.environments[e].c_str(),
+                  format_mean_se(m.voxel_count_by_env[e].mean, m.voxel_count_by_env[e].se).c_str(),
+                  m.voxel_count_by_env[e].n);
+    s << buf;
+  }
+  averages_text(s, "Voxel agreement % (both full or both empty; within on the diagonal, between off it):",
+                m.agreement_avg, m.environments);
+  averages_text(s, "Voxel Jaccard |A∩B|/|A∪B|:", m.jaccard_avg, m.environments);
+  averages_text(s, "Reeb-graph similarity SIM (Hilaga 2001; 1 = identical):", m.reeb_avg, m.environments);
+  return s.str();
+}
+
+}  // namespace tarsus::analysis

@@ -1,0 +1,51 @@
+#pragma once
+// Morphology of the best legs (DESIGN §2, Collins et al. 2018 §5): occupied-voxel counts by
+// environment, pairwise voxel similarity (voxel_similarity.hpp: agreement % and Jaccard) and
+// Reeb-graph similarity (reeb_graph.hpp) on the smoothed, decimated meshes that the
+// evaluation uses (shape/surface.hpp defaults), each summarised as an environment ×
+// environment table of averages: within an environment over its unordered pairs of distinct
+// legs, between two environments over all cross pairs.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "tarsus/analysis/experiment_data.hpp"
+#include "tarsus/analysis/reeb_graph.hpp"
+#include "tarsus/analysis/summary_stats.hpp"
+#include "tarsus/shape/mesh.hpp"
+#include "tarsus/shape/surface.hpp"
+
+namespace tarsus::analysis {
+
+struct MorphologyOptions {
+  ReebOptions reeb;
+  SurfaceOptions surface;
+};
+
+using Matrix = std::vector<std::vector<double>>;
+
+// [e][f]: within (e = f) or between-environment averages of a leg × leg matrix.
+struct EnvAverages {
+  std::vector<std::vector<MeanSe>> cell;
+};
+
+struct Morphology {
+  std::vector<std::string> environments;
+  std::vector<std::string> labels;   // (legs) "soil r0"
+  std::vector<std::string> env_of;   // (legs)
+  std::vector<int> voxel_counts;     // (legs)
+  std::vector<MeanSe> voxel_count_by_env;  // (environments)
+  Matrix agreement_percent, jaccard, reeb;  // (legs × legs)
+  EnvAverages agreement_avg, jaccard_avg, reeb_avg;
+  std::vector<TriangleMesh> meshes;  // (legs) grid frame, metres
+};
+
+EnvAverages env_averages(const Matrix& m, const std::vector<std::string>& env_of,
+                         const std::vector<std::string>& environments);
+
+Morphology analyse_morphology(const ExperimentData& data, const MorphologyOptions& opt = {});
+
+nlohmann::json to_json(const Morphology& m);
+std::string to_text(const Morphology& m);
+
+}  // namespace tarsus::analysis

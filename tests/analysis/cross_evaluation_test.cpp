@@ -1,0 +1,92 @@
+// Cross-evaluation on a run directory written with the real store, two toy environments.
+#include "tarsus/analysis/cross_evaluation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_runs.hpp"
+#include "tarsus/core/error.hpp"
+#include "tarsus/run/sqlite.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace tarsus::analysis;
+
+struct Fixture : ::testing::Test {
+  fs::path dir = fs::temp_directory_path() / "tarsus_analysis_cross";
+  int calls = 0;
+  ObjectiveLookup lookup = [this](const std::string& env, const std::string&, const std::string&) {
+    return tarsus::run::ObjectiveFactory([this, env] { return std::make_unique<toy::ToyObjective>(env, &calls); });
+  };
+  void SetUp() override { toy::write_toy_run(dir, {"a", "b"}, 4); }
+};
+
+TEST_F(Fixture, TableValuesTestsAndCache) {
+  const ExperimentData data = load_experiment({dir.string()});
+  ASSERT_EQ(data.environments, (std::vector<std::string>{"a", "b"}));
+  ASSERT_EQ(data.repeats.size(), 8u);
+  const CrossTable t = cross_evaluate(data, lookup, 1);
+  EXPECT_EQ(t.evaluated, 8);  // off-diagonal only: 4 legs × 1 other environment × 2
+  EXPECT_EQ(t.cached, 0);
+  EXPECT_EQ(calls, 8);
+  for (std::size_t o = 0; o < 2; ++o)
+    for (std::size_t e = 0; e < 2; ++e) {
+      const CrossCell& c = t.cells[o][e];
+      const auto idx = data.of_env(c.origin);
+      ASSERT_EQ(c.fitness.size(), idx.size());
+      for (std::size_t k = 0; k < idx.size(); ++k) {
+        const auto rec = toy::toy_record(c.target, data.repeats[idx[k]].best.genome);
+        if (rec.ok()) {
+          EXPECT_DOUBLE_EQ(c.fitness[k], rec.fitness);
+        } else {
+          EXPECT_TRUE(std::isinf(c.fitness[k]));
+        }
+      }
+      EXPECT_EQ(c.diagonal, o == e);
+      EXPECT_EQ(c.vs_diagonal.has_value(), o != e);
+    }
+  // Column "a": legs evolved for a (few voxels) beat b's legs (many voxels).
+  const CrossCell& ba = t.cells[1][0];
+  EXPECT_LT(t.cells[0][0].stats.mean, ba.stats.mean);
+  const auto direct = tarsus::mann_whitney_u(t.cells[0][0].fitness, ba.fitness);
+  EXPECT_DOUBLE_EQ(ba.vs_diagonal->p, direct.p);
+  EXPECT_LT(ba.vs_diagonal_less->p, 0.05);
+
+  // Second call: everything from the cache in the store, same table.
+  const CrossTable again = cross_evaluate(load_experiment({dir.string()}), lookup, 2);
+  EXPECT_EQ(again.evaluated, 0);
+  EXPECT_EQ(again.cached, 8);
+  EXPECT_EQ(calls, 8);
+  EXPECT_EQ(to_json(again)["cells"], to_json(t)["cells"]);
+  tarsus::run::Database db((dir / "experiment.sqlite").string(), false);
+  auto s = db.prepare("SELECT COUNT(*) FROM cross_evaluations");
+  ASSERT_TRUE(s.step());
+  EXPECT_EQ(s.column_int(0), 8);
+  // Text output names both environments.
+  const std::string text = to_text(t);
+  EXPECT_NE(text.find("origin"), std::string::npos);
+  EXPECT_NE(text.find("p="), std::string::npos);
+}
+
+TEST_F(Fixture, RejectedLegsRankWorst) {
+  const ExperimentData data = load_experiment({dir.string()});
+  const CrossTable t = cross_evaluate(data, lookup, 1);
+  const CrossCell& ab = t.cells[0][1];  // a's legs evaluated in b
+  EXPECT_EQ(ab.n_rejected + ab.stats.n, static_cast<int>(ab.fitness.size()));
+  const auto j = to_json(t);
+  EXPECT_EQ(j["cells"][1]["n_rejected"], ab.n_rejected);
+}
+
+TEST(CrossEvaluation, MissingRunDirectory) {
+  EXPECT_THROW(load_experiment({"/nonexistent/run"}), tarsus::InputError);
+  EXPECT_THROW(load_experiment({}), tarsus::InputError);
+}
+
+TEST(CrossEvaluation, Fnv1aKnownValue) {
+  EXPECT_EQ(fnv1a_hex(""), "cbf29ce484222325");
+  EXPECT_EQ(fnv1a_hex("a"), "af63dc4c8601ec8c");
+}
+
+}  // namespace

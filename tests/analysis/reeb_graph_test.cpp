@@ -1,0 +1,166 @@
+// Multiresolution Reeb graph similarity (Hilaga et al. 2001) on the meshes the evaluation
+// uses: voxel shapes → shape/build_surface (smoothed, decimated).
+#include "tarsus/analysis/reeb_graph.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "tarsus/core/error.hpp"
+#include "tarsus/shape/surface.hpp"
+
+namespace {
+
+using tarsus::TriangleMesh;
+using tarsus::VoxelGrid;
+using namespace tarsus::analysis;
+
+TriangleMesh surface(const VoxelGrid& g) { return tarsus::build_surface(g).mesh; }
+
+// A box rod of w×len×w voxels along y, centred in x and z of a 16×32×16 grid.
+VoxelGrid rod(int len, int w = 4) {
+  VoxelGrid g;
+  const int lo = (16 - w) / 2;
+  for (int j = 0; j < len; ++j)
+    for (int i = lo; i < lo + w; ++i)
+      for (int k = lo; k < lo + w; ++k) g.set(i, j, k, true);
+  return g;
+}
+
+VoxelGrid ball(double radius) {
+  VoxelGrid g(16, 32, 16, 0.005);
+  for (int j = 0; j < 32; ++j)
+    for (int i = 0; i < 16; ++i)
+      for (int k = 0; k < 16; ++k) {
+        const double dx = i + 0.5 - 8, dy = j + 0.5 - 8, dz = k + 0.5 - 8;
+        g.set(i, j, k, dx * dx + dy * dy + dz * dz <= radius * radius);
+      }
+  return g;
+}
+
+// An L: a rod down y plus a foot along x.
+VoxelGrid ell() {
+  VoxelGrid g = rod(28);
+  for (int i = 6; i < 16; ++i)
+    for (int j = 24; j < 28; ++j)
+      for (int k = 6; k < 10; ++k) g.set(i, j, k, true);
+  return g;
+}
+
+TriangleMesh rotated(const TriangleMesh& m, double angle_rad, const tarsus::Vec3& axis, const tarsus::Vec3& shift) {
+  const Eigen::AngleAxisd rot(angle_rad, axis.normalized());
+  TriangleMesh out = m;
+  for (auto& v : out.vertices) v = rot * v + shift;
+  return out;
+}
+
+// Vertex indices permuted (and every triangle's vertices cycled, which keeps orientation).
+TriangleMesh shuffled(const TriangleMesh& m) {
+  const int n = static_cast<int>(m.vertices.size());
+  std::vector<int> perm(n);
+  std::iota(perm.begin(), perm.end(), 0);
+  for (int i = n - 1; i > 0; --i) std::swap(perm[i], perm[(i * 7919 + 13) % (i + 1)]);
+  TriangleMesh out;
+  out.vertices.resize(n);
+  for (int v = 0; v < n; ++v) out.vertices[perm[v]] = m.vertices[v];
+  for (std::size_t t = m.triangles.size(); t-- > 0;) {
+    const auto& tri = m.triangles[t];
+    out.triangles.push_back({perm[tri[1]], perm[tri[2]], perm[tri[0]]});
+  }
+  return out;
+}
+
+TEST(ReebGraph, AttributesSumToOnePerLevelAndParentsNest) {
+  const ReebGraph g = build_reeb_graph(surface(ell()));
+  ASSERT_EQ(g.levels.size(), 5u);
+  EXPECT_EQ(g.levels[0].size(), 1u);  // one shell
+  for (std::size_t r = 0; r < g.levels.size(); ++r) {
+    double a = 0, l = 0;
+    for (const auto& n : g.levels[r]) {
+      a += n.a;
+      l += n.l;
+      EXPECT_LT(n.interval, 1 << r);
+      if (r > 0) {
+        ASSERT_GE(n.parent, 0);
+        EXPECT_EQ(g.levels[r - 1][n.parent].interval, n.interval >> 1);
+      }
+    }
+    EXPECT_NEAR(a, 1.0, 1e-9) << "level " << r;
+    EXPECT_NEAR(l, 1.0, 1e-9) << "level " << r;
+  }
+  // An elongated shape spreads over several intervals at the finest level.
+  EXPECT_GE(g.levels[4].size(), 4u);
+  // μ_n = (μ − min)/max: its minimum is 0, its maximum below 1.
+  EXPECT_DOUBLE_EQ(*std::min_element(g.mu_n.begin(), g.mu_n.end()), 0.0);
+  EXPECT_LT(*std::max_element(g.mu_n.begin(), g.mu_n.end()), 1.0);
+}
+
+TEST(ReebGraph, SelfSimilarityIsOne) {
+  for (const VoxelGrid& v : {rod(30), rod(20, 6), ball(6.5), ell()}) {
+    const ReebGraph g = build_reeb_graph(surface(v));
+    EXPECT_NEAR(reeb_similarity(g, g), 1.0, 1e-12);
+  }
+}
+
+TEST(ReebGraph, SymmetricAndBounded) {
+  const std::vector<ReebGraph> gs{build_reeb_graph(surface(rod(30))), build_reeb_graph(surface(ball(6.5))),
+                                  build_reeb_graph(surface(ell())), build_reeb_graph(surface(rod(18, 6)))};
+  for (std::size_t i = 0; i < gs.size(); ++i)
+    for (std::size_t j = 0; j < gs.size(); ++j) {
+      const double s = reeb_similarity(gs[i], gs[j]);
+      EXPECT_DOUBLE_EQ(s, reeb_similarity(gs[j], gs[i])) << i << "," << j;
+      EXPECT_GE(s, 0.0);
+      EXPECT_LE(s, 1.0 + 1e-12);
+    }
+}
+
+TEST(ReebGraph, InvariantToRigidMotionAndVertexOrder) {
+  const TriangleMesh m = surface(ell());
+  const ReebGraph g = build_reeb_graph(m);
+  const ReebGraph other = build_reeb_graph(surface(rod(30)));
+  const double reference = reeb_similarity(g, other);
+  const TriangleMesh moved = rotated(m, 1.1, {0.3, 1.0, -0.4}, {0.2, -0.05, 0.7});
+  const ReebGraph gr = build_reeb_graph(moved);
+  const ReebGraph gs = build_reeb_graph(shuffled(moved));
+  EXPECT_NEAR(reeb_similarity(g, gr), 1.0, 1e-9);
+  EXPECT_NEAR(reeb_similarity(g, gs), 1.0, 1e-9);
+  EXPECT_NEAR(reeb_similarity(gr, other), reference, 1e-9);
+  EXPECT_NEAR(reeb_similarity(gs, other), reference, 1e-9);
+  // Also with sampled base vertices (farthest-point sampling) the result is close.
+  ReebOptions few;
+  few.max_base_vertices = 40;
+  const double sampled = reeb_similarity(build_reeb_graph(m, few), build_reeb_graph(shuffled(moved), few));
+  EXPECT_GT(sampled, 0.9);
+}
+
+TEST(ReebGraph, SphereAndRodDifferMoreThanTwoRods) {
+  const ReebGraph long_rod = build_reeb_graph(surface(rod(30)));
+  const ReebGraph shorter_rod = build_reeb_graph(surface(rod(27)));
+  const ReebGraph sphere = build_reeb_graph(surface(ball(6.5)));
+  const double rods = reeb_similarity(long_rod, shorter_rod);
+  const double sphere_rod = reeb_similarity(sphere, long_rod);
+  EXPECT_GT(rods, 0.85);
+  EXPECT_LT(sphere_rod, rods - 0.15);
+  std::printf("SIM(rod 30, rod 27) = %.4f, SIM(sphere, rod 30) = %.4f\n", rods, sphere_rod);
+}
+
+TEST(ReebGraph, ScaleInvariant) {
+  const TriangleMesh m = surface(ell());
+  TriangleMesh big = m;
+  for (auto& v : big.vertices) v *= 2.5;
+  EXPECT_NEAR(reeb_similarity(build_reeb_graph(m), build_reeb_graph(big)), 1.0, 1e-9);
+}
+
+TEST(ReebGraph, BadInput) {
+  EXPECT_THROW(build_reeb_graph(TriangleMesh{}), tarsus::InputError);
+  ReebOptions o;
+  o.resolution = 9;
+  EXPECT_THROW(build_reeb_graph(surface(rod(10)), o), tarsus::InputError);
+  ReebOptions r3;
+  r3.resolution = 3;
+  EXPECT_THROW(reeb_similarity(build_reeb_graph(surface(rod(10))), build_reeb_graph(surface(rod(10)), r3)),
+               tarsus::InputError);
+}
+
+}  // namespace
