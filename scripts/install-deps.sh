@@ -48,23 +48,3 @@ install_web_assets() {
   npm ci --prefix "$web" --no-audit --no-fund --loglevel=error >/dev/null
 }
 install_web_assets
-
-# Report assets (web/: three.js and uPlot for `tarsus report`) from the npm registry with
-# `npm ci` (Debian's nodejs/npm when npm is missing). Skipped when already installed.
-install_web_assets() {
-  local web sudo=""
-  web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/web"
-  [[ -f "$web/package-lock.json" ]] || return 0
-  if [[ -f "$web/node_modules/.package-lock.json" && "$web/node_modules/.package-lock.json" -nt "$web/package-lock.json" ]]; then
-    return 0
-  fi
-  if [[ $(id -u) -ne 0 ]]; then sudo=sudo; fi
-  if ! command -v npm >/dev/null 2>&1; then
-    echo "install-deps: installing nodejs npm"
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
-  fi
-  echo "install-deps: npm ci --prefix web"
-  npm ci --prefix "$web" --no-audit --no-fund --loglevel=error >/dev/null
-}
-install_web_assets
