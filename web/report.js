@@ -34,7 +34,7 @@
       new uPlot({
         width: width, height: 280, series: series, bands: bands, legend: { show: false },
         scales: { x: { time: false } },
-        axes: [{ label: 'generation' }, { label: 'fitness (lower is better)', size: 70 }],
+        axes: [{ label: 'generation', incrs: [1, 2, 5, 10, 20, 50, 100, 200, 500] }, { label: 'fitness (lower is better)', size: 70 }],
       }, cols, box);
       const legend = document.createElement('div');
       legend.className = 'legend';

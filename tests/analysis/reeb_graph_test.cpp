@@ -164,3 +164,22 @@ TEST(ReebGraph, BadInput) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ReebGraph, MidpointSubdivisionKeepsTheSurface) {
+  const TriangleMesh m = surface(ell());
+  const TriangleMesh s = subdivide_midpoint(m);
+  EXPECT_EQ(s.triangles.size(), 4 * m.triangles.size());
+  // Closed surface: V − E + F is unchanged (new vertices = edges, new edges = 2E + 3F).
+  const long e = static_cast<long>(3 * m.triangles.size() / 2);
+  EXPECT_EQ(static_cast<long>(s.vertices.size()), static_cast<long>(m.vertices.size()) + e);
+  double a = 0, b = 0;
+  for (const auto& t : m.triangles)
+    a += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).norm();
+  for (const auto& t : s.triangles)
+    b += 0.5 * (s.vertices[t[1]] - s.vertices[t[0]]).cross(s.vertices[t[2]] - s.vertices[t[0]]).norm();
+  EXPECT_NEAR(a, b, 1e-12);
+}
+
+}  // namespace
