@@ -199,7 +199,7 @@ TEST(Experiment, RepeatsRunAndResumeSkipsDone) {
   const Result single = run("evolve --env shape-target --generations 2 --seed 1 --json --out '" +
                             (d / "single").string() + "'");
   EXPECT_EQ(nlohmann::json::parse(single.out)["generations"].back()["best"], j["runs"][0]["best"]);
-  write(f, "[experiment]\nenvironments = [\"soil\", \"shape-target\"]\n");
+  write(f, "[experiment]\nenvironments = [\"lava\", \"shape-target\"]\n");  // unknown environment
   EXPECT_EQ(run("experiment '" + f.string() + "'").exit_code, 2);
 }
 
