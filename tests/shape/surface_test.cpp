@@ -82,7 +82,6 @@ struct LegStats {
   double min_volume_ratio = 1e9, max_volume_ratio = 0;
   double max_com_error_m = 0;
   double max_inertia_error = 0;
-  int top_lost = 0;  // legs whose decimated mesh lost the y = 0 face (known bug)
 };
 
 TEST(Surface, PropertiesOverRandomGenomes) {
@@ -108,13 +107,7 @@ TEST(Surface, PropertiesOverRandomGenomes) {
       y_lo = std::min(y_lo, p.y());
       y_hi = std::max(y_hi, p.y());
     }
-    // KNOWN BUG (see the closing note of the foundation issue): on a few legs with a very
-    // small top face the decimator loses the y = 0 mounting face (the leg then starts up
-    // to one voxel below the joint). Seen on 2 of these 200 legs, and which ones depends on
-    // the build (optimisation level), which points at undefined behaviour in decimate.cpp.
-    // Bounded here so it cannot get worse unnoticed; remove the bound once it is fixed.
-    if (std::abs(y_lo) > 1e-12) ++st.top_lost;
-    EXPECT_LE(y_lo, 0.0055) << seed;
+    EXPECT_NEAR(y_lo, 0.0, 1e-12) << seed;
     if (vr.top_connected_to_bottom) {  // otherwise the leg is rejected downstream
       EXPECT_NEAR(y_hi - y_lo, 0.160, 0.005) << seed;
       ++st.spanning;
@@ -145,8 +138,6 @@ TEST(Surface, PropertiesOverRandomGenomes) {
   std::printf("spanning %d of %d; faces worst %.4f, volume ratio %.3f..%.3f, com %.2f mm, inertia %.3f\n",
               st.spanning, st.genomes, st.worst_face_error, st.min_volume_ratio, st.max_volume_ratio,
               st.max_com_error_m * 1e3, st.max_inertia_error);
-  std::printf("top face lost on %d of %d legs (known decimator bug)\n", st.top_lost, st.genomes);
-  EXPECT_LE(st.top_lost, 3);
 }
 
 TEST(Surface, UndecimatedSmoothedSurfaceIsManifold) {
