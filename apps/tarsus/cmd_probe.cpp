@@ -1,4 +1,4 @@
-// tarsus probe --env E --test plate-sinkage|plate-drag [params] [--json]
+// tarsus probe --env soil|gravel|fluid --test NAME [params] [--json]
 // Standard physical probes (DESIGN §6) run through the environment registry; in soil the
 // closed-form references (Bekker sinkage, Rankine passive force) are printed beside them.
 #include <cmath>
@@ -8,6 +8,8 @@
 
 #include "command.hpp"
 #include "tarsus/core/error.hpp"
+#include "tarsus/env/fluid/fluid_params.hpp"
+#include "tarsus/env/fluid/probes.hpp"
 #include "tarsus/env/gravel/probes.hpp"
 #include "tarsus/env/probes.hpp"
 #include "tarsus/env/registry.hpp"
@@ -24,6 +26,10 @@ struct ProbeOptions {
   double depth_m = 0.03, speed_mps = 0.05, width_m = 0.05, distance_m = 0.10;
   double grid_spacing_m = 0.0025;
   std::string material;  // gravel: preset name or .toml ("" = gravel-8mm)
+  std::string fluid = "water";  // fluid: preset name or .toml
+  std::string box = "0.04,0.04,0.04";  // fluid submerged-box: X,Y,Z in m
+  double column_width_m = 0.1;         // fluid dam-break
+  bool depth_given = false, speed_given = false;
   bool json = false;
 };
 
@@ -60,8 +66,106 @@ void run_gravel(const ProbeOptions& o) {
   print(o.json ? j.dump(2) + "\n" : human.str());
 }
 
+Vec3 parse_box(const std::string& text) {
+  Vec3 v;
+  std::stringstream ss(text);
+  std::string item;
+  int n = 0;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (n >= 3 || used == 0 || used != item.size() || !std::isfinite(x) || x <= 0.0 || x > 0.2)
+      throw InputError("--box", "box",
+                       "'" + text + "' must be three sizes X,Y,Z in metres, each in (0, 0.2]");
+    v[n++] = x;
+  }
+  if (n != 3)
+    throw InputError("--box", "box", "'" + text + "' must be three sizes X,Y,Z in metres");
+  return v;
+}
+
+void print_values(const ProbeOptions& o, const std::vector<std::pair<std::string, double>>& values,
+                  nlohmann::json j) {
+  std::ostringstream human;
+  human << "probe " << o.test << " in " << o.env << "\n";
+  for (const auto& [k, v] : values) {
+    j[k] = v;
+    human << "  " << k << std::string(k.size() < 22 ? 22 - k.size() : 1, ' ') << fmt(v) << "\n";
+  }
+  print(o.json ? j.dump(2) + "\n" : human.str());
+}
+
+// Water probes (env/fluid/probes.hpp): submerged-box, dam-break, plate-drag.
+void run_fluid(const ProbeOptions& o) {
+  if (o.test != "submerged-box" && o.test != "dam-break" && o.test != "plate-drag")
+    throw InputError("--test", "test", "unknown fluid probe '" + o.test +
+                                           "'; known: submerged-box, dam-break, plate-drag");
+  const fluid::FluidParams params = fluid::resolve_fluid(o.fluid, "--fluid");
+  nlohmann::json j{{"env", o.env}, {"test", o.test}, {"fluid", o.fluid}};
+  std::vector<std::pair<std::string, double>> values;
+  if (o.test == "submerged-box") {
+    fluid::SubmergedBoxOptions so;
+    so.box_m = parse_box(o.box);
+    if (o.depth_given) {
+      check_range("--depth", o.depth_m, 0.0, 0.2, "m (top of the box below the surface)");
+      so.depth_m = o.depth_m;
+    }
+    const auto r = fluid::submerged_box(params, so);
+    j["box_m"] = {so.box_m.x(), so.box_m.y(), so.box_m.z()};
+    values = {{"depth_m", so.depth_m},
+              {"force_z_n", r.force_z_n},
+              {"buoyancy_reference_n", r.buoyancy_reference_n},
+              {"relative_error", std::abs(r.force_z_n - r.buoyancy_reference_n) /
+                                     r.buoyancy_reference_n},
+              {"pressure_gradient_pa_per_m", r.pressure_gradient_pa_per_m},
+              {"max_pressure_error", r.max_pressure_error},
+              {"particles", static_cast<double>(r.particles)},
+              {"wall_s", r.wall_s}};
+  } else if (o.test == "dam-break") {
+    check_range("--column-width", o.column_width_m, 0.0, 0.3, "m");
+    fluid::DamBreakOptions dopt;
+    dopt.column_width_m = o.column_width_m;
+    const auto r = fluid::dam_break(params, dopt);
+    nlohmann::json samples = nlohmann::json::array();
+    for (const auto& s : r.samples)
+      samples.push_back({{"t_s", s.t_s}, {"front_m", s.front_m}, {"T", s.T}, {"Z", s.Z},
+                         {"martin_moyce_Z", fluid::martin_moyce_front(s.T)}});
+    j["samples"] = samples;
+    values = {{"column_width_m", r.column_width_m},
+              {"samples", static_cast<double>(r.samples.size())},
+              {"max_error_vs_martin_moyce", fluid::dam_break_max_error(r, 1.0)},
+              {"particles", static_cast<double>(r.particles)},
+              {"wall_s", r.wall_s}};
+    if (!r.samples.empty()) {
+      values.emplace_back("t_s", r.samples.back().t_s);
+      values.emplace_back("front_m", r.samples.back().front_m);
+    }
+  } else {
+    fluid::PlateDragOptions po;
+    if (o.speed_given) {
+      check_range("--speed", o.speed_mps, 0.0, 2.0, "m/s");
+      po.speed_mps = o.speed_mps;
+    }
+    const auto r = fluid::plate_drag(params, po);
+    values = {{"speed_mps", po.speed_mps},
+              {"mean_drag_n", r.mean_drag_n},
+              {"drag_coefficient", r.drag_coefficient},
+              {"reference_cd", r.reference_cd},
+              {"reynolds", r.reynolds},
+              {"particles", static_cast<double>(r.particles)},
+              {"wall_s", r.wall_s}};
+  }
+  print_values(o, values, j);
+}
+
 void run_probe(const ProbeOptions& o) {
   if (o.env == "gravel") return run_gravel(o);
+  if (o.env == "fluid") return run_fluid(o);
   if (o.test != "plate-sinkage" && o.test != "plate-drag")
     throw InputError("--test", "test", "unknown probe '" + o.test +
                                            "'; known: plate-sinkage, plate-drag");
@@ -149,21 +253,32 @@ void run_probe(const ProbeOptions& o) {
 void setup(CLI::App& app) {
   auto* cmd = app.add_subcommand("probe", "Standard physical probes in an environment");
   auto o = std::make_shared<ProbeOptions>();
-  cmd->add_option("--env", o->env, "environment (soil)")->required();
-  cmd->add_option("--test", o->test, "plate-sinkage | plate-drag")->required();
+  cmd->add_option("--env", o->env, "environment: soil, gravel or fluid")->required();
+  cmd->add_option("--test", o->test,
+                  "soil: plate-sinkage | plate-drag; gravel and fluid: see --material, --fluid")
+      ->required();
   cmd->add_option("--soil", o->soil, "soil preset name or user preset .toml file");
   cmd->add_option("--plate-size", o->plate_size_m, "plate side W, m (plate-sinkage)");
   cmd->add_option("--load", o->load_n, "vertical load, N (plate-sinkage)");
-  cmd->add_option("--depth", o->depth_m, "lower edge depth, m (plate-drag)");
-  cmd->add_option("--speed", o->speed_mps, "drag speed, m/s (plate-drag)");
+  auto* depth = cmd->add_option("--depth", o->depth_m,
+                                "lower edge depth, m (plate-drag); box top depth (fluid submerged-box)");
+  auto* speed = cmd->add_option("--speed", o->speed_mps, "drag speed, m/s (plate-drag)");
   cmd->add_option("--width", o->width_m, "plate width across the motion, m (plate-drag)");
   cmd->add_option("--distance", o->distance_m, "drag distance, m (plate-drag)");
   cmd->add_option("--grid-spacing", o->grid_spacing_m, "terrain grid spacing, m (soil)");
   cmd->add_option("--material", o->material,
                   "gravel preset or .toml (gravel; tests: settle, repose, plate-drag, intrusion, "
                   "bed-benchmark, stride)");
+  cmd->add_option("--fluid", o->fluid, "water preset or .toml (fluid; tests: submerged-box, "
+                  "dam-break, plate-drag)");
+  cmd->add_option("--box", o->box, "box size X,Y,Z in m (fluid submerged-box)");
+  cmd->add_option("--column-width", o->column_width_m, "water column width A, m (fluid dam-break)");
   cmd->add_flag("--json", o->json, "print JSON");
-  cmd->callback([o] { run_probe(*o); });
+  cmd->callback([o, depth, speed] {
+    o->depth_given = depth->count() > 0;
+    o->speed_given = speed->count() > 0;
+    run_probe(*o);
+  });
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -87,6 +89,23 @@ TEST(ProbeCli, UserSoilFileIsValidated) {
   EXPECT_NE(no.out.find("friction_angle_deg"), std::string::npos) << no.out;
   EXPECT_NE(no.out.find("95"), std::string::npos) << no.out;
   std::filesystem::remove_all(dir);
+}
+
+TEST(ProbeCli, FluidBadInputExitsTwoNamingTheFlag) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"probe --env fluid --test submerged-box --box 0.04,a,0.04", "--box"},
+      {"probe --env fluid --test submerged-box --box 0.04,0.04", "--box"},
+      {"probe --env fluid --test submerged-box --depth -1", "--depth"},
+      {"probe --env fluid --test dam-break --column-width 0", "--column-width"},
+      {"probe --env fluid --test plate-drag --speed 9", "--speed"},
+      {"probe --env fluid --test vortex", "--test"},
+      {"probe --env fluid --test dam-break --fluid honey", "honey"}};
+  for (const auto& [args, needle] : cases) {
+    const Result r = run(args, true);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(needle), std::string::npos) << args << "\n" << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << "\n" << r.out;
+  }
 }
 
 }  // namespace
