@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_util.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -15,24 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string out;  // stdout (stderr is appended when merge_stderr)
-};
-
-Result run(const std::string& args, bool merge_stderr = false) {
-  const std::string cmd =
-      std::string("'") + TARSUS_BINARY + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  Result r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using tarsus::cli_test::Result;
+using tarsus::cli_test::run;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
