@@ -1,5 +1,5 @@
 tarsus_add_module(env
-  SOURCES registry.cpp probes.cpp validation.cpp
+  SOURCES registry.cpp probes.cpp validation.cpp preset_toml.cpp
           soil/soil_params.cpp soil/scm_terrain.cpp soil/soil_probes.cpp
           gravel/dem_world.cpp gravel/gravel_params.cpp gravel/gravel_bed.cpp
           gravel/gravel_environment.cpp gravel/probes.cpp gravel/validation.cpp

@@ -2,10 +2,10 @@
 
 #include <cmath>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "tarsus/core/error.hpp"
 #include "tarsus/core/file_io.hpp"
+#include "tarsus/env/preset_toml.hpp"
 
 namespace tarsus::fluid {
 
@@ -31,13 +31,7 @@ std::string known_names() {
   return s;
 }
 
-struct Range {
-  const char* key;
-  double FluidParams::*field;
-  double lo, hi;
-  bool lo_open;
-  const char* unit;
-};
+using Range = PresetField<FluidParams>;
 
 const Range kRanges[] = {
     {"density_kg_per_m3", &FluidParams::density_kg_per_m3, 100.0, 20000.0, false, " kg/m³"},
@@ -54,17 +48,6 @@ const Range kRanges[] = {
     {"max_iterations", &FluidParams::max_iterations, 1.0, 10000.0, false, ""},
     {"boundary_offset", &FluidParams::boundary_offset, 0.0, 1.0, false, " (× spacing)"},
 };
-
-std::string range_text(const Range& r) {
-  return std::string(r.lo_open ? "(" : "[") + format_number(r.lo) + ", " + format_number(r.hi) +
-         "]" + r.unit;
-}
-
-std::string allowed_keys() {
-  std::string s = "base, name, source";
-  for (const Range& r : kRanges) s += std::string(", ") + r.key;
-  return s;
-}
 
 }  // namespace
 
@@ -83,69 +66,15 @@ FluidParams fluid_preset(const std::string& name, const std::string& source) {
 }
 
 void validate_fluid(const FluidParams& p, const std::string& source) {
-  for (const Range& r : kRanges) {
-    const double v = p.*(r.field);
-    const bool ok = std::isfinite(v) && (r.lo_open ? v > r.lo : v >= r.lo) && v <= r.hi;
-    if (!ok)
-      throw InputError(source, r.key,
-                       "value " + format_number(v) + " outside the allowed range " + range_text(r));
-  }
+  check_preset_ranges<FluidParams>(p, kRanges, source);
   if (p.max_iterations != std::floor(p.max_iterations))
     throw InputError(source, "max_iterations",
                      "value " + format_number(p.max_iterations) + " must be a whole number");
 }
 
 FluidParams fluid_from_toml(const std::string& text, const std::string& source) {
-  toml::table t;
-  try {
-    t = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << "TOML syntax error at line " << e.source().begin.line << ": " << e.description();
-    throw InputError(source, "", os.str());
-  }
-  FluidParams p;
-  bool have_base = false;
-  if (const toml::node* b = t.get("base")) {
-    const auto s = b->value<std::string>();
-    if (!s) throw InputError(source, "base", "must be a string naming a preset: " + known_names());
-    p = fluid_preset(*s, source);
-    have_base = true;
-  }
-  for (auto&& [key, node] : t) {
-    const std::string k(key.str());
-    (void)node;
-    if (k == "base" || k == "name" || k == "source") continue;
-    bool known = false;
-    for (const Range& r : kRanges) known = known || k == r.key;
-    if (!known) throw InputError(source, k, "unknown key; allowed: " + allowed_keys());
-  }
-  if (const toml::node* n = t.get("name")) {
-    const auto s = n->value<std::string>();
-    if (!s || s->empty()) throw InputError(source, "name", "must be a non-empty string");
-    p.name = *s;
-  } else if (!have_base) {
-    p.name = source;
-  }
-  if (const toml::node* n = t.get("source")) {
-    const auto s = n->value<std::string>();
-    if (!s) throw InputError(source, "source", "must be a string");
-    p.source = *s;
-  } else {
-    p.source = "user file " + source;
-  }
-  for (const Range& r : kRanges) {
-    const toml::node* n = t.get(r.key);
-    if (!n) {
-      if (!have_base)
-        throw InputError(source, r.key,
-                         "missing (give it, allowed range " + range_text(r) +
-                             ", or name a preset with base = \"...\")");
-      continue;
-    }
-    if (!n->is_number()) throw InputError(source, r.key, "must be a number in " + range_text(r));
-    p.*(r.field) = n->value<double>().value();
-  }
+  FluidParams p = read_preset_table<FluidParams>(parse_preset_toml(text, source), source, kRanges,
+                                                 {}, known_names(), fluid_preset);
   validate_fluid(p, source);
   return p;
 }
@@ -155,9 +84,7 @@ FluidParams load_fluid_file(const std::string& path) {
 }
 
 FluidParams resolve_fluid(const std::string& s, const std::string& source) {
-  const bool is_file = s.find('/') != std::string::npos ||
-                       (s.size() > 5 && s.compare(s.size() - 5, 5, ".toml") == 0);
-  return is_file ? load_fluid_file(s) : fluid_preset(s, source);
+  return names_preset_file(s) ? load_fluid_file(s) : fluid_preset(s, source);
 }
 
 std::string fluid_to_toml(const FluidParams& p) {

@@ -2,24 +2,19 @@
 
 #include <cmath>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "tarsus/core/error.hpp"
 #include "tarsus/core/file_io.hpp"
+#include "tarsus/env/preset_toml.hpp"
 
 namespace tarsus::gravel {
 namespace {
 
-struct Range {
-  const char* key;
-  double GravelParams::*field;
-  double lo, hi;
-  bool lo_open;
-};
+using Range = PresetField<GravelParams>;
 
 // Allowed ranges: wide enough for real gravels and sands at these grain sizes, narrow
 // enough that the contact step and the container stay sensible.
-constexpr Range kRanges[] = {
+const Range kRanges[] = {
     {"diameter_m", &GravelParams::diameter_m, 0.002, 0.03, false},
     {"diameter_spread", &GravelParams::diameter_spread, 0.0, 0.4, false},
     {"density_kg_per_m3", &GravelParams::density_kg_per_m3, 500.0, 8000.0, false},
@@ -31,10 +26,6 @@ constexpr Range kRanges[] = {
     {"wall_friction", &GravelParams::wall_friction, 0.0, 2.0, false},
     {"time_step_s", &GravelParams::time_step_s, 0.0, 1e-3, false},
 };
-
-std::string range_text(const Range& r) {
-  return std::string(r.lo_open ? "(" : "[") + format_number(r.lo) + ", " + format_number(r.hi) + "]";
-}
 
 std::string known_names() {
   std::string s;
@@ -63,75 +54,21 @@ GravelParams gravel_preset(const std::string& name, const std::string& source) {
 }
 
 void validate_gravel(const GravelParams& p, const std::string& source) {
-  for (const Range& r : kRanges) {
-    const double v = p.*(r.field);
-    const bool ok = std::isfinite(v) && (r.lo_open ? v > r.lo : v >= r.lo) && v <= r.hi;
-    if (!ok)
-      throw InputError(source, r.key,
-                       "value " + format_number(v) + " outside the allowed range " + range_text(r));
-  }
+  check_preset_ranges<GravelParams>(p, kRanges, source);
 }
 
 GravelParams gravel_from_toml(const std::string& text, const std::string& source) {
-  toml::table t;
-  try {
-    t = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << "TOML syntax error at line " << e.source().begin.line << ": " << e.description();
-    throw InputError(source, "", os.str());
-  }
-  GravelParams p;
-  bool have_base = false;
-  if (const toml::node* b = t.get("base")) {
-    const auto s = b->value<std::string>();
-    if (!s) throw InputError(source, "base", "must be a string naming a preset: " + known_names());
-    p = gravel_preset(*s, source);
-    have_base = true;
-  }
-  for (auto&& [key, node] : t) {
-    const std::string k(key.str());
-    (void)node;
-    if (k == "base" || k == "name" || k == "source" || k == "seed") continue;
-    bool known = false;
-    for (const Range& r : kRanges) known = known || k == r.key;
-    if (!known) {
-      std::string allowed = "base, name, source, seed";
-      for (const Range& r : kRanges) allowed += std::string(", ") + r.key;
-      throw InputError(source, k, "unknown key; allowed: " + allowed);
+  const auto read_seed = [&source](const toml::table& t, GravelParams& p) {
+    if (const toml::node* n = t.get("seed")) {
+      const auto v = n->value<std::int64_t>();
+      if (!v || *v < 0) throw InputError(source, "seed", "must be a non-negative integer");
+      p.seed = std::uint64_t(*v);
     }
-  }
-  if (const toml::node* n = t.get("name")) {
-    const auto s = n->value<std::string>();
-    if (!s || s->empty()) throw InputError(source, "name", "must be a non-empty string");
-    p.name = *s;
-  } else if (!have_base) {
-    p.name = source;
-  }
-  if (const toml::node* n = t.get("source")) {
-    const auto s = n->value<std::string>();
-    if (!s) throw InputError(source, "source", "must be a string");
-    p.source = *s;
-  } else {
-    p.source = "user file " + source;
-  }
-  if (const toml::node* n = t.get("seed")) {
-    const auto v = n->value<std::int64_t>();
-    if (!v || *v < 0) throw InputError(source, "seed", "must be a non-negative integer");
-    p.seed = std::uint64_t(*v);
-  }
-  for (const Range& r : kRanges) {
-    const toml::node* n = t.get(r.key);
-    if (!n) {
-      if (!have_base && std::string(r.key) != "time_step_s")
-        throw InputError(source, r.key,
-                         "missing (give it, allowed range " + range_text(r) +
-                             ", or name a preset with base = \"...\")");
-      continue;
-    }
-    if (!n->is_number()) throw InputError(source, r.key, "must be a number in " + range_text(r));
-    p.*(r.field) = n->value<double>().value();
-  }
+  };
+  // time_step_s may be left out: the contact step is then derived from the stiffness.
+  GravelParams p = read_preset_table<GravelParams>(parse_preset_toml(text, source), source,
+                                                   kRanges, {"seed"}, known_names(),
+                                                   gravel_preset, read_seed, {"time_step_s"});
   validate_gravel(p, source);
   return p;
 }
@@ -141,9 +78,7 @@ GravelParams load_gravel_file(const std::string& path) {
 }
 
 GravelParams resolve_gravel(const std::string& s, const std::string& source) {
-  const bool is_file = s.find('/') != std::string::npos ||
-                       (s.size() > 5 && s.compare(s.size() - 5, 5, ".toml") == 0);
-  return is_file ? load_gravel_file(s) : gravel_preset(s, source);
+  return names_preset_file(s) ? load_gravel_file(s) : gravel_preset(s, source);
 }
 
 std::string gravel_to_toml(const GravelParams& p) {

@@ -2,10 +2,10 @@
 
 #include <cmath>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "tarsus/core/error.hpp"
 #include "tarsus/core/file_io.hpp"
+#include "tarsus/env/preset_toml.hpp"
 
 namespace tarsus::soil {
 
@@ -56,13 +56,7 @@ std::string known_names() {
   return s;
 }
 
-struct Range {
-  const char* key;
-  double SoilParams::*field;
-  double lo, hi;
-  bool lo_open;
-  const char* unit;
-};
+using Range = PresetField<SoilParams>;
 
 const Range kRanges[] = {
     {"n", &SoilParams::n, 0.0, 2.0, true, ""},
@@ -75,11 +69,6 @@ const Range kRanges[] = {
     {"damping_pa_s_per_m", &SoilParams::damping_pa_s_per_m, 0.0, 1e8, false, " Pa·s/m"},
     {"density_kg_per_m3", &SoilParams::density_kg_per_m3, 100.0, 5000.0, false, " kg/m³"},
 };
-
-std::string range_text(const Range& r) {
-  return std::string(r.lo_open ? "(" : "[") + format_number(r.lo) + ", " + format_number(r.hi) +
-         "]" + r.unit;
-}
 
 }  // namespace
 
@@ -98,13 +87,7 @@ SoilParams soil_preset(const std::string& name, const std::string& source) {
 }
 
 void validate_soil(const SoilParams& p, const std::string& source) {
-  for (const Range& r : kRanges) {
-    const double v = p.*(r.field);
-    const bool ok = std::isfinite(v) && (r.lo_open ? v > r.lo : v >= r.lo) && v <= r.hi;
-    if (!ok)
-      throw InputError(source, r.key,
-                       "value " + format_number(v) + " outside the allowed range " + range_text(r));
-  }
+  check_preset_ranges<SoilParams>(p, kRanges, source);
   // The Bekker modulus must stay positive for patches down to b = 5 mm.
   if (p.k_c / 0.005 + p.k_phi <= 0.0)
     throw InputError(source, "k_c",
@@ -113,64 +96,15 @@ void validate_soil(const SoilParams& p, const std::string& source) {
 }
 
 SoilParams soil_from_toml(const std::string& text, const std::string& source) {
-  toml::table t;
-  try {
-    t = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << "TOML syntax error at line " << e.source().begin.line << ": " << e.description();
-    throw InputError(source, "", os.str());
-  }
-  SoilParams p;
-  bool have_base = false;
-  if (const toml::node* b = t.get("base")) {
-    if (!b->is_string())
-      throw InputError(source, "base", "must be a string naming a preset: " + known_names());
-    p = soil_preset(*b->value<std::string>(), source);
-    have_base = true;
-  }
-  for (auto&& [key, node] : t) {
-    const std::string k(key.str());
-    if (k == "base" || k == "name" || k == "source" || k == "lateral_resistance") continue;
-    bool known = false;
-    for (const Range& r : kRanges) known = known || k == r.key;
-    if (!known)
-      throw InputError(source, k,
-                       "unknown key; allowed: base, name, source, lateral_resistance, n, k_c, "
-                       "k_phi, cohesion_pa, friction_angle_deg, shear_modulus_m, "
-                       "elastic_modulus_pa_per_m, damping_pa_s_per_m, density_kg_per_m3");
-    (void)node;
-  }
-  if (const toml::node* n = t.get("name")) {
-    if (!n->is_string() || n->value<std::string>()->empty())
-      throw InputError(source, "name", "must be a non-empty string");
-    p.name = *n->value<std::string>();
-  } else if (!have_base) {
-    p.name = source;
-  }
-  if (const toml::node* n = t.get("source")) {
-    if (!n->is_string()) throw InputError(source, "source", "must be a string");
-    p.source = *n->value<std::string>();
-  } else {
-    p.source = "user file " + source;
-  }
-  if (const toml::node* n = t.get("lateral_resistance")) {
-    if (!n->is_boolean()) throw InputError(source, "lateral_resistance", "must be true or false");
-    p.lateral_resistance = n->value<bool>().value();
-  }
-  for (const Range& r : kRanges) {
-    const toml::node* n = t.get(r.key);
-    if (!n) {
-      if (!have_base)
-        throw InputError(source, r.key,
-                         "missing (give it, allowed range " + range_text(r) +
-                             ", or name a preset with base = \"...\")");
-      continue;
+  const auto read_lateral = [&source](const toml::table& t, SoilParams& p) {
+    if (const toml::node* n = t.get("lateral_resistance")) {
+      if (!n->is_boolean()) throw InputError(source, "lateral_resistance", "must be true or false");
+      p.lateral_resistance = n->value<bool>().value();
     }
-    if (!n->is_number())
-      throw InputError(source, r.key, "must be a number in " + range_text(r));
-    p.*(r.field) = n->value<double>().value();
-  }
+  };
+  SoilParams p = read_preset_table<SoilParams>(parse_preset_toml(text, source), source, kRanges,
+                                               {"lateral_resistance"}, known_names(),
+                                               soil_preset, read_lateral);
   validate_soil(p, source);
   return p;
 }
@@ -180,10 +114,8 @@ SoilParams load_soil_file(const std::string& path) {
 }
 
 SoilParams resolve_soil(const std::string& name_or_file, const std::string& source) {
-  const std::string& s = name_or_file;
-  const bool is_file = s.find('/') != std::string::npos ||
-                       (s.size() > 5 && s.compare(s.size() - 5, 5, ".toml") == 0);
-  return is_file ? load_soil_file(s) : soil_preset(s, source);
+  return names_preset_file(name_or_file) ? load_soil_file(name_or_file)
+                                          : soil_preset(name_or_file, source);
 }
 
 std::string soil_to_toml(const SoilParams& p) {
