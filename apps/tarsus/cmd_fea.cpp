@@ -96,24 +96,10 @@ VoxelGrid voxels_from_json(const std::string& text, const std::string& src) {
 }
 
 Vec3 parse_load(const std::string& s) {
-  std::vector<double> v;
-  std::stringstream ss(s);
-  std::string part;
-  while (std::getline(ss, part, ',')) {
-    std::size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(part, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != part.size() || !std::isfinite(x))
-      throw InputError("--load", "", "'" + s + "' is not three finite numbers FX,FY,FZ (newtons)");
-    v.push_back(x);
-  }
-  if (v.size() != 3 || (!s.empty() && s.back() == ','))
+  const auto v = parse_number_list(s);
+  if (!v || v->size() != 3)
     throw InputError("--load", "", "'" + s + "' is not three finite numbers FX,FY,FZ (newtons)");
-  return Vec3(v[0], v[1], v[2]);
+  return Vec3((*v)[0], (*v)[1], (*v)[2]);
 }
 
 // TODO(env): environment presets will carry their FEA loads (fea::EnvironmentLoads, made by

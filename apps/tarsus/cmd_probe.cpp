@@ -67,26 +67,14 @@ void run_gravel(const ProbeOptions& o) {
 }
 
 Vec3 parse_box(const std::string& text) {
-  Vec3 v;
-  std::stringstream ss(text);
-  std::string item;
-  int n = 0;
-  while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    double x = 0.0;
-    try {
-      x = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (n >= 3 || used == 0 || used != item.size() || !std::isfinite(x) || x <= 0.0 || x > 0.2)
+  const auto v = parse_number_list(text);
+  if (!v || v->size() != 3)
+    throw InputError("--box", "box", "'" + text + "' must be three sizes X,Y,Z in metres");
+  for (double x : *v)
+    if (x <= 0.0 || x > 0.2)
       throw InputError("--box", "box",
                        "'" + text + "' must be three sizes X,Y,Z in metres, each in (0, 0.2]");
-    v[n++] = x;
-  }
-  if (n != 3)
-    throw InputError("--box", "box", "'" + text + "' must be three sizes X,Y,Z in metres");
-  return v;
+  return Vec3((*v)[0], (*v)[1], (*v)[2]);
 }
 
 void print_values(const ProbeOptions& o, const std::vector<std::pair<std::string, double>>& values,

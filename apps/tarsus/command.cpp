@@ -1,7 +1,9 @@
 #include "command.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -26,5 +28,24 @@ void setup_all(CLI::App& app) {
 }
 
 void print(const std::string& text) { std::cout << text; }
+
+std::optional<std::vector<double>> parse_number_list(const std::string& text) {
+  if (text.empty() || text.back() == ',') return std::nullopt;
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(item, &used);
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(x)) return std::nullopt;
+    out.push_back(x);
+  }
+  return out;
+}
 
 }  // namespace tarsus::cli

@@ -4,7 +4,9 @@
 // calls them in `order` (the order of DESIGN §5 in --help).
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace tarsus::cli {
 
@@ -18,6 +20,11 @@ void setup_all(CLI::App& app);
 
 // Prints text to stdout; used for human output so tests can capture it.
 void print(const std::string& text);
+
+// Splits a flag value like "0,20,5" into finite numbers; std::nullopt when an item is empty
+// or not a whole finite number, or the text ends in a comma. Callers check count and range
+// and throw their own InputError.
+std::optional<std::vector<double>> parse_number_list(const std::string& text);
 
 }  // namespace tarsus::cli
 
