@@ -54,30 +54,32 @@ double mwu_exact_sf(int k, int m, int n) {
   const int max_u = m * n;
   if (k <= 0) return 1.0;
   if (k > max_u) return 0.0;
-  // f[a][b][u]: arrangements of a x's and b y's with U = u. Built bottom-up in doubles
-  // (counts stay exact up to 2^53, far beyond the sizes exact tests are used for).
-  std::vector<std::vector<std::vector<double>>> f(
-      static_cast<std::size_t>(m + 1),
-      std::vector<std::vector<double>>(static_cast<std::size_t>(n + 1)));
-  for (int a = 0; a <= m; ++a)
+  // f[a][b][u]: arrangements of a x's and b y's with U = u, in doubles (counts stay exact
+  // up to 2^53, far beyond the sizes exact tests are used for). Row a needs only row a − 1,
+  // so two rows over b are kept: memory O(n·m·n) rather than O(m·n·m·n).
+  using Row = std::vector<std::vector<double>>;  // [b][u]
+  Row prev(static_cast<std::size_t>(n + 1)), cur(static_cast<std::size_t>(n + 1));
+  for (int a = 0; a <= m; ++a) {
     for (int b = 0; b <= n; ++b) {
-      auto& cur = f[a][b];
-      cur.assign(static_cast<std::size_t>(a * b + 1), 0.0);
+      auto& c = cur[b];
+      c.assign(static_cast<std::size_t>(a * b + 1), 0.0);
       if (a == 0 || b == 0) {
-        cur[0] = 1.0;
+        c[0] = 1.0;
         continue;
       }
       // The largest element is an x (adds b to U) or a y (adds nothing).
-      const auto& from_x = f[a - 1][b];
-      const auto& from_y = f[a][b - 1];
+      const auto& from_x = prev[b];
+      const auto& from_y = cur[b - 1];
       for (int u = 0; u <= a * b; ++u) {
-        double c = 0.0;
-        if (u - b >= 0 && u - b < static_cast<int>(from_x.size())) c += from_x[u - b];
-        if (u < static_cast<int>(from_y.size())) c += from_y[u];
-        cur[u] = c;
+        double count = 0.0;
+        if (u - b >= 0 && u - b < static_cast<int>(from_x.size())) count += from_x[u - b];
+        if (u < static_cast<int>(from_y.size())) count += from_y[u];
+        c[u] = count;
       }
     }
-  const auto& dist = f[m][n];
+    std::swap(prev, cur);
+  }
+  const auto& dist = prev[n];
   double tail = 0.0, total = 0.0;
   for (int u = 0; u <= max_u; ++u) {
     total += dist[u];
