@@ -6,6 +6,7 @@
 
 #include "cli_util.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -75,13 +76,13 @@ TEST(Evolve, HumanOutputAndPlainProgressLines) {
   EXPECT_NE(r.out.find("not an environment"), std::string::npos);
 }
 
-TEST(Evolve, SoilNotAvailableIsExit2) {
-  const fs::path d = scratch("soil");
-  const Result r = run("evolve --generations 1 --out '" + (d / "run").string() + "'", true);
-  // Until the soil stride evaluation registers "soil", the command must refuse, not fake it.
-  if (r.exit_code == 0) GTEST_SKIP() << "soil is registered in this build";
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.out.find("environment 'soil' is not available"), std::string::npos) << r.out;
+TEST(Evolve, UnknownEnvironmentIsExit2WithOneLine) {
+  const fs::path d = scratch("unknown_env");
+  const Result r =
+      run("evolve --env marsh --generations 1 --out '" + (d / "run").string() + "'", true);
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("environment 'marsh' is not available"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;  // one line
   EXPECT_FALSE(fs::exists(d / "run"));  // nothing written
 }
 
