@@ -40,10 +40,19 @@ struct GenomeEvaluation {
   LinkInertia tibia;       // tibia frame
   bool fea_screened = false;
   StrideResult stride;     // empty when rejected before the stride
+  int dropped_voxels = 0;  // evaluate_leg_detailed: floating voxels of the given grid dropped
 };
 
 GenomeEvaluation evaluate_genome_detailed(const Genome& genome, const EvaluationConfig& config,
                                           Environment& env);
+
+// A leg given as voxels instead of a genome (a user's design, tarsus evaluate --mesh or
+// --voxels): the floating voxels are dropped, then the same pipeline (rejections, FEA
+// screen on the voxels, δ from the voxels). leg_mesh: the surface the stride uses (grid
+// frame, metres; the tibia mass then comes from it), or null to build it from the voxels
+// as for a genome.
+GenomeEvaluation evaluate_leg_detailed(const VoxelGrid& grid, const TriangleMesh* leg_mesh,
+                                       const EvaluationConfig& config, Environment& env);
 
 EvaluationRecord evaluate_genome(const Genome& genome, const EvaluationConfig& config,
                                  Environment& env);
