@@ -55,7 +55,8 @@ void evaluate_from_grid(GenomeEvaluation& out, bool top_connected_to_bottom,
     out.fea_screened = true;
     r.time_fea_s = since(t0);
     if (!screen.survives) {
-      reject(r, "fea_failed", screen.reason);
+      reject(r, "structure",
+             "FEA screen (" + config.fea_loads->environment + " loads): " + screen.reason);
       return;
     }
   }

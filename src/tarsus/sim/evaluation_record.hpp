@@ -18,8 +18,8 @@ struct JointTorqueStats {
 
 struct EvaluationRecord {
   EvalStatus status = EvalStatus::kOk;
-  // When rejected: a short machine-readable kind ("disconnected", "fea_failed",
-  // "unstable", "empty", ...) and a human reason.
+  // When rejected: a short machine-readable kind ("disconnected", "structure"
+  // (the FEA screen), "unstable", "empty", ...) and a human reason.
   std::string reject_kind;
   std::string reject_reason;
 
