@@ -171,5 +171,21 @@ TEST(DemWorld, SettledHeapFallsAsleepAndStateRoundTrips) {
   EXPECT_EQ(v.state_hash(), w.state_hash());
 }
 
+// A grain added mid-run (a pour) must not wipe the contact history of the others: a heap
+// that gets a far-away grain evolves bit-identically to one that does not.
+TEST(DemWorld, AddingAGrainKeepsContactHistory) {
+  std::vector<Vec3> pos[2];
+  for (int run = 0; run < 2; ++run) {
+    DemWorld w = make_heap(100, 0.3, 0.6, 13);
+    const double dt = w.default_time_step_s();
+    for (int k = 0; k < 4000; ++k) {
+      if (run == 1 && k == 2000) w.add_particle(Vec3(0.025, 0.025, 0.19), 0.004);
+      w.step(dt);
+    }
+    for (std::size_t i = 0; i < 100; ++i) pos[run].push_back(w.position(i));
+  }
+  for (std::size_t i = 0; i < 100; ++i) EXPECT_EQ(pos[0][i], pos[1][i]) << "grain " << i;
+}
+
 }  // namespace
 }  // namespace tarsus::gravel

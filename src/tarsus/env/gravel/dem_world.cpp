@@ -42,7 +42,9 @@ int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
   const double m = mat_.density_kg_per_m3 * 4.0 / 3.0 * kPi * radius_m * radius_m * radius_m;
   x_.push_back(p.x()); y_.push_back(p.y()); z_.push_back(p.z());
   vx_.push_back(v.x()); vy_.push_back(v.y()); vz_.push_back(v.z());
-  for (auto* a : {&wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_, &ty_, &tz_}) a->push_back(0.0);
+  pvx_.push_back(v.x()); pvy_.push_back(v.y()); pvz_.push_back(v.z());
+  for (auto* a : {&wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_, &ty_, &tz_, &pwx_, &pwy_, &pwz_})
+    a->push_back(0.0);
   x0_.push_back(p.x()); y0_.push_back(p.y()); z0_.push_back(p.z());
   r_.push_back(radius_m);
   inv_m_.push_back(1.0 / m);
@@ -57,7 +59,17 @@ int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
   wall_touch_.push_back(1);
   r_max_ = std::max(r_max_, radius_m);
   r_min_ = std::min(r_min_, radius_m);
-  clear_pairs();
+  // Keep the contact history of the grains already there (a pour adds grains to a heap
+  // whose springs must survive): the new grain gets an empty row, the list is rebuilt at
+  // the next step and merges the old rows. Forces of the others stay valid.
+  if (row_start_.size() == x_.size()) {
+    row_start_.push_back(row_start_.back());
+    list_valid_ = false;
+    active_dirty_ = true;
+    awake_list_.push_back(int(x_.size() - 1));
+  } else {
+    clear_pairs();
+  }
   return int(x_.size() - 1);
 }
 
@@ -66,7 +78,8 @@ int DemWorld::add_fixed_particle(const Vec3& p, double radius_m) {
   fixed_[i] = 1;
   awake_[i] = 0;
   awake_next_[i] = 0;
-  clear_pairs();
+  if (!awake_list_.empty() && awake_list_.back() == i) awake_list_.pop_back();
+  active_dirty_ = true;
   return i;
 }
 
@@ -355,7 +368,6 @@ void DemWorld::rebuild_active_pairs() {
 void DemWorld::pair_forces(double dt) {
   const int na = int(active_pairs_.size());
   const ContactLaw law = pair_law_;
-  const double gx = set_.gravity_mps2.x(), gy = set_.gravity_mps2.y(), gz = set_.gravity_mps2.z();
 #pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int p = active_pairs_[k];
@@ -383,15 +395,8 @@ void DemWorld::pair_forces(double dt) {
     const double meff = 1.0 / (inv_m_[i] + inv_m_[j]);
     // Velocities predicted to the end of the step (v + ½dt·a with last step's a): the
     // kick–drift velocity lags by dt/2, which under-damps (e too high by ~7 % at t_c/12).
-    const double hi = awake_[i] ? 0.5 * dt : 0.0, hj = awake_[j] ? 0.5 * dt : 0.0;
-    const double vi[3] = {vx_[i] + hi * (fx_[i] * inv_m_[i] + gx), vy_[i] + hi * (fy_[i] * inv_m_[i] + gy),
-                          vz_[i] + hi * (fz_[i] * inv_m_[i] + gz)};
-    const double vj[3] = {vx_[j] + hj * (fx_[j] * inv_m_[j] + gx), vy_[j] + hj * (fy_[j] * inv_m_[j] + gy),
-                          vz_[j] + hj * (fz_[j] * inv_m_[j] + gz)};
-    const double wi[3] = {wx_[i] + hi * tx_[i] * inv_i_[i], wy_[i] + hi * ty_[i] * inv_i_[i],
-                          wz_[i] + hi * tz_[i] * inv_i_[i]};
-    const double wj[3] = {wx_[j] + hj * tx_[j] * inv_i_[j], wy_[j] + hj * ty_[j] * inv_i_[j],
-                          wz_[j] + hj * tz_[j] * inv_i_[j]};
+    const double vi[3] = {pvx_[i], pvy_[i], pvz_[i]}, vj[3] = {pvx_[j], pvy_[j], pvz_[j]};
+    const double wi[3] = {pwx_[i], pwy_[i], pwz_[i]}, wj[3] = {pwx_[j], pwy_[j], pwz_[j]};
     const double wsum[3] = {r_[i] * wi[0] + r_[j] * wj[0], r_[i] * wi[1] + r_[j] * wj[1],
                             r_[i] * wi[2] + r_[j] * wj[2]};
     double wxn[3];
@@ -414,7 +419,6 @@ void DemWorld::pair_forces(double dt) {
 void DemWorld::wall_forces(double dt) {
   const int na = int(awake_list_.size());
   const ContactLaw law = wall_law_;
-  const double gx = set_.gravity_mps2.x(), gy = set_.gravity_mps2.y(), gz = set_.gravity_mps2.z();
 #pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
@@ -428,11 +432,8 @@ void DemWorld::wall_forces(double dt) {
         !wall_touch_[i])
       continue;  // the common case: far from every wall, history already clear
     wall_touch_[i] = 0;
-    const double hdt = 0.5 * dt;  // predicted velocities, as in pair_forces
-    const double vi[3] = {vx_[i] + hdt * (fx_[i] * inv_m_[i] + gx), vy_[i] + hdt * (fy_[i] * inv_m_[i] + gy),
-                          vz_[i] + hdt * (fz_[i] * inv_m_[i] + gz)};
-    const double wi[3] = {wx_[i] + hdt * tx_[i] * inv_i_[i], wy_[i] + hdt * ty_[i] * inv_i_[i],
-                          wz_[i] + hdt * tz_[i] * inv_i_[i]};
+    const double vi[3] = {pvx_[i], pvy_[i], pvz_[i]};  // predicted, as in pair_forces
+    const double wi[3] = {pwx_[i], pwy_[i], pwz_[i]};
     static constexpr double normals[kWalls][3] = {
         {0, 0, 1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
     for (int w = 0; w < kWalls; ++w) {
@@ -483,7 +484,6 @@ void DemWorld::body_forces(double dt) {
   const Vec3 org = body_.pose.translation();
   const Vec3 vb = body_.linear_velocity_mps, wb = body_.angular_velocity_radps;
   const ContactLaw law = wall_law_;
-  const double hdt = 0.5 * dt;
 #pragma omp parallel for schedule(dynamic, 16) if(nc >= set_.parallel_min_items)
   for (int k = 0; k < nc; ++k) {
     const int i = candidates_[k];
@@ -532,10 +532,8 @@ void DemWorld::body_forces(double dt) {
       nw = dn > 0.0 ? Vec3(nw / dn) : Vec3(rot.col(2));
       const double n[3] = {nw.x(), nw.y(), nw.z()};
       // Particle surface velocity at the contact minus the body's velocity there.
-      const Vec3 wp = Vec3(wx_[i], wy_[i], wz_[i]) + hdt * inv_i_[i] * Vec3(tx_[i], ty_[i], tz_[i]);
-      const Vec3 vp = Vec3(vx_[i], vy_[i], vz_[i]) +
-                      hdt * (inv_m_[i] * Vec3(fx_[i], fy_[i], fz_[i]) + set_.gravity_mps2) -
-                      r * wp.cross(nw);
+      const Vec3 wp(pwx_[i], pwy_[i], pwz_[i]);
+      const Vec3 vp = Vec3(pvx_[i], pvy_[i], pvz_[i]) - r * wp.cross(nw);
       const Vec3 vbody = vb + wb.cross(qw - org);
       const double vr[3] = {vp.x() - vbody.x(), vp.y() - vbody.y(), vp.z() - vbody.z()};
       float scratch[3] = {0.0f, 0.0f, 0.0f};  // secondary contacts: no history
@@ -592,6 +590,7 @@ void DemWorld::compute_forces(double dt) {
   if (active_dirty_) rebuild_active_pairs();
   timers_.neighbours_s += since(t0);
   t0 = Clock::now();
+  predict_velocities(dt);
   pair_forces(dt);
   timers_.pairs_s += since(t0);
   t0 = Clock::now();
@@ -603,6 +602,22 @@ void DemWorld::compute_forces(double dt) {
 }
 
 // ---- integration --------------------------------------------------------------------
+
+void DemWorld::predict_velocities(double dt) {
+  const int na = int(awake_list_.size());
+  const double h = 0.5 * dt;
+  const Vec3 g = set_.gravity_mps2;
+#pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
+  for (int k = 0; k < na; ++k) {
+    const int i = awake_list_[k];
+    pvx_[i] = vx_[i] + h * (fx_[i] * inv_m_[i] + g.x());
+    pvy_[i] = vy_[i] + h * (fy_[i] * inv_m_[i] + g.y());
+    pvz_[i] = vz_[i] + h * (fz_[i] * inv_m_[i] + g.z());
+    pwx_[i] = wx_[i] + h * tx_[i] * inv_i_[i];
+    pwy_[i] = wy_[i] + h * ty_[i] * inv_i_[i];
+    pwz_[i] = wz_[i] + h * tz_[i] * inv_i_[i];
+  }
+}
 
 void DemWorld::kick_drift(double dt) {
   const int na = int(awake_list_.size());
@@ -639,46 +654,57 @@ void DemWorld::kick(double dt) {
   }
 }
 
+// Sleep/wake every bookkeeping_interval steps. Costs O(awake + active pairs) plus one cheap
+// box test per sleeper when a body is present: a sleeper can only be woken by an awake
+// grain it touches (an active pair) or by the body's box coming near.
 void DemWorld::bookkeeping(double dt) {
   const int n = int(size());
   const int interval = std::max(1, set_.bookkeeping_interval);
   const double vs2 = set_.sleep_speed_mps * set_.sleep_speed_mps;
   const double vw2 = set_.wake_speed_mps * set_.wake_speed_mps;
   const int quiet_needed = int(std::ceil(set_.sleep_time_s / dt));
+  std::copy(awake_.begin(), awake_.end(), awake_next_.begin());
+  // Awake grains: quiet long enough and away from the body → asleep.
+  const int na = int(awake_list_.size());
   int changed = 0;
-#pragma omp parallel for schedule(static) reduction(+ : changed) if(n >= set_.parallel_min_items)
-  for (int i = 0; i < n; ++i) {
-    char next = awake_[i];
-    if (awake_[i]) {
-      const double v2 = vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i];
-      const double w2 = (wx_[i] * wx_[i] + wy_[i] * wy_[i] + wz_[i] * wz_[i]) * r_[i] * r_[i];
-      if (v2 < vs2 && w2 < vs2) quiet_steps_[i] += interval;
-      else quiet_steps_[i] = 0;
-      if (quiet_steps_[i] >= quiet_needed && !near_body(i)) next = 0;
-    } else if (fixed_[i]) {
-      next = 0;
-    } else {
-      bool wake = near_body(i);
-      auto check = [&](int j) {
-        if (!awake_[j]) return;
-        const double v2 = vx_[j] * vx_[j] + vy_[j] * vy_[j] + vz_[j] * vz_[j];
-        if (v2 <= vw2) return;
-        const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
-        const double rs = r_[i] + r_[j];
-        if (dx * dx + dy * dy + dz * dz < rs * rs) wake = true;
-      };
-      for (int p = row_start_[i]; p < row_start_[i + 1] && !wake; ++p) check(pair_j_[p]);
-      for (int a = col_start_[i]; a < col_start_[i + 1] && !wake; ++a)
-        check(pair_i_[col_pair_[a]]);
-      if (wake) { next = 1; quiet_steps_[i] = 0; }
+#pragma omp parallel for schedule(static) reduction(+ : changed) if(na >= set_.parallel_min_items)
+  for (int k = 0; k < na; ++k) {
+    const int i = awake_list_[k];
+    const double v2 = vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i];
+    const double w2 = (wx_[i] * wx_[i] + wy_[i] * wy_[i] + wz_[i] * wz_[i]) * r_[i] * r_[i];
+    if (v2 < vs2 && w2 < vs2) quiet_steps_[i] += interval;
+    else quiet_steps_[i] = 0;
+    if (quiet_steps_[i] >= quiet_needed && !near_body(i)) { awake_next_[i] = 0; ++changed; }
+  }
+  // Sleepers touched by an awake grain faster than wake_speed wake (flags only: the
+  // result does not depend on the order, serial pass over the active pairs).
+  for (const int p : active_pairs_) {
+    const int i = pair_i_[p], j = pair_j_[p];
+    if (awake_[i] == awake_[j]) continue;
+    const int a = awake_[i] ? i : j, sl = awake_[i] ? j : i;
+    if (fixed_[sl] || awake_next_[sl]) continue;
+    if (vx_[a] * vx_[a] + vy_[a] * vy_[a] + vz_[a] * vz_[a] <= vw2) continue;
+    const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
+    const double rs = r_[i] + r_[j];
+    if (dx * dx + dy * dy + dz * dz >= rs * rs) continue;
+    awake_next_[sl] = 1;
+    quiet_steps_[sl] = 0;
+    ++changed;
+  }
+  // Sleepers near the body wake.
+  if (!tri_.empty()) {
+    for (int i = 0; i < n; ++i) {
+      if (awake_[i] || awake_next_[i] || fixed_[i] || !near_body(i)) continue;
+      awake_next_[i] = 1;
+      quiet_steps_[i] = 0;
+      ++changed;
     }
-    awake_next_[i] = next;
-    if (next != awake_[i]) ++changed;
   }
   if (changed == 0) return;
   for (int i = 0; i < n; ++i) {
     if (awake_[i] && !awake_next_[i]) {
       vx_[i] = vy_[i] = vz_[i] = wx_[i] = wy_[i] = wz_[i] = 0.0;
+      pvx_[i] = pvy_[i] = pvz_[i] = pwx_[i] = pwy_[i] = pwz_[i] = 0.0;
       fx_[i] = fy_[i] = fz_[i] = tx_[i] = ty_[i] = tz_[i] = 0.0;
     }
     awake_[i] = awake_next_[i];
@@ -800,7 +826,8 @@ void DemWorld::wake_all() {
 
 void DemWorld::sleep_all() {
   std::fill(awake_.begin(), awake_.end(), char(0));
-  for (auto* a : {&vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_, &ty_, &tz_})
+  for (auto* a : {&vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_, &ty_, &tz_, &pvx_,
+                  &pvy_, &pvz_, &pwx_, &pwy_, &pwz_})
     std::fill(a->begin(), a->end(), 0.0);
   active_dirty_ = true;
   rebuild_active_pairs();
@@ -821,7 +848,8 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
   for (std::size_t i = 0; i < size(); ++i) {
     if (remove[i]) continue;
     for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_,
-                    &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
+                    &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_, &pvx_, &pvy_, &pvz_,
+                    &pwx_, &pwy_, &pwz_})
       (*a)[w] = (*a)[i];
     awake_[w] = awake_[i];
     fixed_[w] = fixed_[i];
@@ -831,7 +859,8 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
     ++w;
   }
   for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_,
-                  &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
+                  &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_, &pvx_, &pvy_, &pvz_,
+                    &pwx_, &pwy_, &pwz_})
     a->resize(w);
   awake_.resize(w);
   fixed_.resize(w);
@@ -861,7 +890,8 @@ void DemWorld::sort_spatially() {
       for (int c = 0; c < width; ++c) v[std::size_t(k) * width + c] = copy[std::size_t(order[k]) * width + c];
   };
   for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_,
-                  &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
+                  &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_, &pvx_, &pvy_, &pvz_,
+                    &pwx_, &pwy_, &pwz_})
     permute(*a, 1);
   permute(awake_, 1);
   permute(fixed_, 1);
@@ -950,6 +980,7 @@ void DemWorld::read_state(std::istream& in) {
     r_max_ = std::max(r_max_, r); r_min_ = std::min(r_min_, r);
   }
   for (auto* a : {&fx_, &fy_, &fz_, &tx_, &ty_, &tz_}) a->assign(n, 0.0);
+  pvx_ = vx_; pvy_ = vy_; pvz_ = vz_; pwx_ = wx_; pwy_ = wy_; pwz_ = wz_;
   x0_ = x_; y0_ = y_; z0_ = z_;
   awake_next_ = awake_;
   fixed_.assign(n, 0);

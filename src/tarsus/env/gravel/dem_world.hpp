@@ -152,6 +152,7 @@ class DemWorld {
   void rebuild_active_pairs();
   void kick_drift(double dt);
   void compute_forces(double dt);
+  void predict_velocities(double dt);
   void pair_forces(double dt);
   void wall_forces(double dt);
   void body_forces(double dt);
@@ -171,6 +172,9 @@ class DemWorld {
   // Particles (n each).
   std::vector<double> x_, y_, z_, vx_, vy_, vz_, wx_, wy_, wz_;
   std::vector<double> fx_, fy_, fz_, tx_, ty_, tz_;  // contact force and torque
+  // Velocities predicted to the end of the step, v + ½dt·a (awake grains; sleepers: v = 0),
+  // computed once per step for every contact kernel.
+  std::vector<double> pvx_, pvy_, pvz_, pwx_, pwy_, pwz_;
   std::vector<double> ex_;  // (n × 6) wall + body force and torque of this step
   std::vector<char> wall_touch_;  // (n) touched a wall last step (history to clear)
   std::vector<double> r_, inv_m_, inv_i_;

@@ -22,6 +22,8 @@ struct ContactLaw {
   double damping_beta = 0.0;  // D in γ = D·√(S m*)  (≥ 0)
   double friction = 0.0;      // Coulomb μ
   double rolling = 0.0;       // rolling resistance μ_r (dimensionless, lever R*)
+  double t_over_n = 0.0;      // S_t/S_n = 4G*/E* (same contact radius)
+  double sqrt_t_over_n = 0.0; // γ_t/γ_n = √(S_t/S_n)
 };
 
 // The damping factor D (γ_n = D·√(S_n m*)) that makes a normal Hertz impact rebound with
@@ -70,6 +72,8 @@ inline ContactLaw make_contact_law(double youngs_pa, double poisson, double rest
   c.damping_beta = hertz_damping_for_restitution(restitution);
   c.friction = friction;
   c.rolling = rolling;
+  c.t_over_n = 4.0 * c.g_star_pa / c.e_star_pa;
+  c.sqrt_t_over_n = std::sqrt(c.t_over_n);
   return c;
 }
 
@@ -91,11 +95,10 @@ template <typename H>
 inline double hertz_mindlin_force(const ContactLaw& c, double r_eff, double m_eff, double delta,
                                   const double n[3], const double vr[3], H xi[3], double dt,
                                   double f[3], double* kn_out = nullptr) {
-  const double sqrt_rd = std::sqrt(r_eff * delta);
-  const double sn = 2.0 * c.e_star_pa * sqrt_rd;
-  const double st = 8.0 * c.g_star_pa * sqrt_rd;
+  const double sn = 2.0 * c.e_star_pa * std::sqrt(r_eff * delta);
+  const double st = c.t_over_n * sn;             // 8G*√(R*δ)
   const double gn = c.damping_beta * std::sqrt(sn * m_eff);
-  const double gt = c.damping_beta * std::sqrt(st * m_eff);
+  const double gt = c.sqrt_t_over_n * gn;        // D·√(S_t m*)
   const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
   const double vt[3] = {vr[0] - vn * n[0], vr[1] - vn * n[1], vr[2] - vn * n[2]};
 

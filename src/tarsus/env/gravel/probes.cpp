@@ -4,6 +4,7 @@
 #include <ctime>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "tarsus/core/error.hpp"
 #include "tarsus/core/rng.hpp"
@@ -93,76 +94,141 @@ StrideResult run_stride(GravelEnvironment& env, int steps) {
 ReposeResult repose(const ReposeOptions& o) {
   const double t0 = now_s(), c0 = cpu_s();
   const GravelParams& g = o.material;
-  const double d = g.diameter_m * (1.0 + g.diameter_spread);
-  const double half = o.column_radius_m + 2.2 * o.column_height_m + 4 * d;
+  const double d = g.diameter_m, d_max = d * (1.0 + g.diameter_spread);
+  const double vg = std::numbers::pi / 6.0 * d * d * d;
+  // Box: the base radius of a cone of the poured volume (solid fraction 0.6) at 20°, plus
+  // a margin, so the heap never touches a wall even when the angle is low.
+  const double vol = o.grains * vg / 0.6;
+  const double r20 = std::cbrt(3.0 * vol / (std::numbers::pi * std::tan(20.0 * std::numbers::pi / 180.0)));
+  const double half = r20 + 3.0 * d_max;
+  const double ceiling = r20 * std::tan(45.0 * std::numbers::pi / 180.0) + 10.0 * d_max;
   DemSettings s;
-  s.sleep = true;
-  DemWorld w(dem_material(g), DemBox{-half, half, -half, half, 0.0, o.column_height_m + 6 * d}, s);
+  s.sleep = o.sleep;
+  DemWorld w(dem_material(g), DemBox{-half, half, -half, half, 0.0, ceiling}, s);
   w.settings().sleep_time_s = 0.05;  // a heap creeps: freeze only what is clearly at rest
   Rng rng(g.seed, 0x7265706fu);
-  // Rough floor: a square carpet of fixed grains (pitch d), so the heap cannot slide out
-  // on the smooth wall (standard for repose tests).
-  const double r0 = 0.5 * g.diameter_m;
-  const int nf = int((half - r0) / (2.0 * r0));
-  for (int j = -nf; j <= nf; ++j)
-    for (int i = -nf; i <= nf; ++i) w.add_fixed_particle(Vec3(i * 2.0 * r0, j * 2.0 * r0, r0), r0);
-  const double base = 2.0 * r0;
+  // Rough floor: a random carpet of fixed grains (random sequential adsorption of discs of
+  // diameter d on the floor, ~0.55 coverage), so the heap cannot slide out on the smooth
+  // wall. It must be disordered: on a square lattice of grains one-size spheres stack into
+  // a crystal (terraces of d/√2) whose faces, not friction, set the slope.
+  const double r0 = 0.5 * d;
+  {
+    const double span = half - r0;
+    const int nc = std::max(1, int(2.0 * span / d));
+    const double cw = 2.0 * span / nc;
+    std::vector<std::vector<Vec3>> cells(std::size_t(nc) * nc);
+    const int tries = int(40.0 * (2.0 * span) * (2.0 * span) / (d * d));
+    for (int t = 0; t < tries; ++t) {
+      const Vec3 p(rng.uniform(-span, span), rng.uniform(-span, span), r0);
+      const int cx = std::min(nc - 1, int((p.x() + span) / cw));
+      const int cy = std::min(nc - 1, int((p.y() + span) / cw));
+      bool free = true;
+      for (int b = std::max(0, cy - 1); b <= std::min(nc - 1, cy + 1) && free; ++b)
+        for (int a = std::max(0, cx - 1); a <= std::min(nc - 1, cx + 1) && free; ++a)
+          for (const Vec3& q : cells[std::size_t(b) * nc + a])
+            if ((p - q).squaredNorm() < d * d) { free = false; break; }
+      if (!free) continue;
+      cells[std::size_t(cy) * nc + cx].push_back(p);
+      w.add_fixed_particle(p, r0);
+    }
+  }
+  const double base = d;  // top of the carpet
   const std::size_t n_fixed = w.size();
-  // Loose random column (random sequential addition at ~0.26 solid fraction): a lattice
-  // column is artificially stable under friction and rolling resistance; a loose one
-  // collapses grain by grain, like a pour.
-  const double vol = std::numbers::pi * o.column_radius_m * o.column_radius_m * o.column_height_m;
-  const double vg = std::numbers::pi / 6.0 * g.diameter_m * g.diameter_m * g.diameter_m;
-  const int target = int(0.26 * vol / vg);
-  std::vector<Vec3> placed;
-  for (int tries = 0; int(placed.size()) < target && tries < 200 * target; ++tries) {
-    const double rr = o.column_radius_m - 0.5 * d;
-    const Vec3 p(rng.uniform(-rr, rr), rng.uniform(-rr, rr),
-                 base + 0.5 * d + rng.uniform(0.0, o.column_height_m - d));
-    if (p.x() * p.x() + p.y() * p.y() > rr * rr) continue;
-    bool free = true;
-    for (const Vec3& q : placed)
-      if ((p - q).squaredNorm() < 1.02 * d * d) { free = false; break; }
-    if (!free) continue;
-    placed.push_back(p);
-    w.add_particle(p, 0.5 * g.diameter_m * (1.0 + g.diameter_spread * rng.uniform(-1.0, 1.0)));
-  }
+
   const double dt = g.time_step_s > 0.0 ? g.time_step_s : w.default_time_step_s();
-  const long n = std::lround(o.max_s / dt);
+  const double batch_s = 0.01;
+  const int steps_per_batch = std::max(1, int(std::lround(batch_s / dt)));
+  const double rf = o.funnel_radius_d * d;
+  double owed = 0.0, top = base, sim = 0.0;
+  int poured = 0;
   long k = 0;
-  for (; k < n; ++k) {
-    w.step(dt);
-    if (k > 2000 && k % 500 == 0 && w.awake_count() == 0) break;
+  while (poured < o.grains) {
+    // Heap top: highest grain top among the slow (resting) grains.
+    for (std::size_t i = n_fixed; i < w.size(); ++i)
+      if (w.velocity(i).squaredNorm() < 0.05 * 0.05)
+        top = std::max(top, w.position(i).z() + w.radius(i));
+    const double z_lo = top + o.drop_height_d * d + 0.5 * d_max, z_hi = z_lo + 3.0 * d;
+    owed += o.pour_rate_per_s * batch_s;
+    for (int tries = 0; owed >= 1.0 && poured < o.grains && tries < 400; ++tries) {
+      const double rr = rf - 0.5 * d_max;
+      const Vec3 p(rng.uniform(-rr, rr), rng.uniform(-rr, rr), rng.uniform(z_lo, z_hi));
+      const double rad = 0.5 * d * (1.0 + g.diameter_spread * rng.uniform(-1.0, 1.0));
+      if (p.x() * p.x() + p.y() * p.y() > rr * rr) continue;
+      bool free = true;
+      for (std::size_t i = n_fixed; i < w.size() && free; ++i) {
+        const Vec3 q = w.position(i);
+        if (q.z() < z_lo - d_max) continue;
+        const double lim = 1.02 * (rad + w.radius(i));
+        if ((p - q).squaredNorm() < lim * lim) free = false;
+      }
+      if (!free) continue;
+      w.add_particle(p, rad, Vec3(0.0, 0.0, -o.insert_speed_mps));
+      ++poured;
+      owed -= 1.0;
+    }
+    for (int q = 0; q < steps_per_batch; ++q, ++k) w.step(dt);
+    sim += steps_per_batch * dt;
+    if (!w.finite()) throw std::runtime_error("repose probe: DEM state diverged");
   }
-  // Heap profile: top height per radial bin of one grain width.
-  const int nb = int(half / d);
-  std::vector<double> top(nb, 0.0);
+  const long n_settle = std::lround(o.settle_max_s / dt);
+  for (long q = 0; q < n_settle; ++q, ++k) {
+    w.step(dt);
+    sim += dt;
+    if (q % 500 == 0 && w.awake_count() == 0) break;
+  }
+
+  // Heap profile per quadrant: highest grain top per radial bin of d/2.
+  const double bw = 0.5 * d;
+  const int nb = int(half / bw) + 1;
+  std::vector<double> prof(4 * std::size_t(nb), 0.0);
   double peak = 0.0;
   for (std::size_t i = n_fixed; i < w.size(); ++i) {
     const Vec3 p = w.position(i);
-    const int b = int(std::hypot(p.x(), p.y()) / d);
-    if (b >= nb) continue;
     const double h = p.z() + w.radius(i) - base;
-    top[b] = std::max(top[b], h);
+    const int b = int(std::hypot(p.x(), p.y()) / bw);
+    if (b >= nb || h <= 0.0) continue;
+    const int quad = (p.x() >= 0.0 ? 0 : 1) + (p.y() >= 0.0 ? 0 : 2);
+    double& t = prof[std::size_t(quad) * nb + b];
+    t = std::max(t, h);
     peak = std::max(peak, h);
   }
-  // Least squares of h(r) over bins with 0.2·peak < h < 0.8·peak.
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int cnt = 0;
-  for (int b = 0; b < nb; ++b) {
-    const double h = top[b];
-    if (h <= 0.2 * peak || h >= 0.8 * peak) continue;
-    const double x = (b + 0.5) * d;
-    sx += x; sy += h; sxx += x * x; sxy += x * h; ++cnt;
-  }
   ReposeResult r;
-  if (cnt >= 2) {
+  double amin = 90.0, amax = 0.0, asum = 0.0;
+  int quads = 0;
+  for (int q = 0; q < 4; ++q) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int cnt = 0;
+    // The flank starts beyond the outermost bin still at ≥ 0.8·peak: the cap (flat where
+    // the funnel feeds it) and the few-grain bins near the axis stay out of the fit.
+    int b_in = 0;
+    for (int b = 0; b < nb; ++b)
+      if (prof[std::size_t(q) * nb + b] >= 0.8 * peak) b_in = b;
+    for (int b = 0; b < nb; ++b) {
+      const double h = prof[std::size_t(q) * nb + b];
+      if (h > 0.2 * peak) r.base_radius_m = std::max(r.base_radius_m, (b + 1) * bw);
+      if (b <= b_in || h <= 0.2 * peak || h >= 0.8 * peak) continue;
+      const double x = (b + 0.5) * bw;
+      sx += x; sy += h; sxx += x * x; sxy += x * h; ++cnt;
+    }
+    if (cnt < 3) continue;
     const double slope = (cnt * sxy - sx * sy) / (cnt * sxx - sx * sx);
-    r.angle_deg = std::atan(-slope) * 180.0 / std::numbers::pi;
+    const double a = std::atan(-slope) * 180.0 / std::numbers::pi;
+    amin = std::min(amin, a);
+    amax = std::max(amax, a);
+    asum += a;
+    ++quads;
+    r.fit_bins += cnt;
   }
+  if (quads > 0) {
+    r.angle_deg = asum / quads;
+    r.angle_spread_deg = amax - amin;
+  }
+  for (int q = 0; q < 4; ++q)
+    r.profile_h_m[q].assign(prof.begin() + std::ptrdiff_t(q) * nb, prof.begin() + std::ptrdiff_t(q + 1) * nb);
   r.peak_height_m = peak;
   r.particles = w.size() - n_fixed;
-  r.simulated_s = double(k) * dt;
+  r.awake_at_end = w.awake_count();
+  r.simulated_s = sim;
   r.wall_s = now_s() - t0;
   r.cpu_s = cpu_s() - c0;
   return r;
@@ -248,8 +314,13 @@ ProbeValues run_gravel_probe(const std::string& test,
   } else if (test == "repose") {
     ReposeOptions o;
     o.material = eo.bed.material;
+    o.grains = int(param("grains", 2500, 200, 20000));
+    o.pour_rate_per_s = param("pour_rate_per_s", 800, 50, 5000);
+    o.sleep = param("sleep", 1.0, 0.0, 1.0) != 0.0;
     const ReposeResult r = repose(o);
-    out = {{"angle_deg", r.angle_deg}, {"peak_height_m", r.peak_height_m},
+    out = {{"angle_deg", r.angle_deg}, {"angle_spread_deg", r.angle_spread_deg},
+           {"peak_height_m", r.peak_height_m}, {"base_radius_m", r.base_radius_m},
+           {"fit_bins", double(r.fit_bins)}, {"awake_at_end", double(r.awake_at_end)},
            {"particles", double(r.particles)}, {"simulated_s", r.simulated_s},
            {"wall_s", r.wall_s}, {"cpu_s", r.cpu_s}};
   } else if (test == "plate-drag" || test == "intrusion") {

@@ -46,24 +46,38 @@ struct StrideResult {
 };
 StrideResult run_stride(GravelEnvironment& env, int steps = 3000);
 
-// Angle of repose: a loose random column of grains (radius column_radius_m, height
-// column_height_m) released at rest on a rough floor (fixed grains) in a wide box, settled
-// until asleep; the angle is
-// the slope of the heap's flank, atan of a least-squares fit of the top height against
-// radius between 20 % and 80 % of the peak height.
+// Angle of repose by a pour (the funnel method, as ISO 4324 and DEM practice: Zhou et al.
+// 2002, Powder Technol. 125): grains are dropped from a small funnel region a few
+// diameters above the top of the growing heap, on a rough floor (a carpet of fixed
+// grains) in a box wide enough that the heap never reaches the walls, at a steady rate;
+// then the heap settles until every grain sleeps. The angle comes from the heap's shape
+// only: the top surface h(r) (highest grain top per radial bin of d/2, per azimuthal
+// quadrant) is fitted by least squares on the flank: bins beyond the outermost one still at
+// ≥ 0.8·peak (the cap, flat where the funnel feeds it, and the few-grain bins at the axis)
+// with 0.2·peak < h < 0.8·peak (the toe of single grains excluded); angle_deg is the mean
+// of the four quadrant fits, angle_spread_deg their max − min.
 struct ReposeOptions {
   GravelParams material;
-  double column_radius_m = 0.04;
-  double column_height_m = 0.20;  // loose column (solid fraction 0.26)
-  double max_s = 2.5;
+  int grains = 2500;                 // poured grains (heap ≈ 14 d in radius at 35°)
+  double pour_rate_per_s = 800.0;    // grains per second
+  double funnel_radius_d = 2.5;      // radius of the insertion disc, in diameters
+  double drop_height_d = 2.0;        // insertion starts this far above the heap top
+  double insert_speed_mps = 0.5;     // downward speed of a new grain
+  double settle_max_s = 1.5;         // after the pour
+  bool sleep = true;                 // false: every grain integrated (cross-check)
 };
 struct ReposeResult {
   double angle_deg = 0.0;
+  double angle_spread_deg = 0.0;  // max − min over the four quadrants
   double peak_height_m = 0.0;
+  double base_radius_m = 0.0;     // outermost bin with h > 0.2·peak
+  int fit_bins = 0;               // bins in the flank fit (all quadrants)
   std::size_t particles = 0;
+  std::size_t awake_at_end = 0;
   double simulated_s = 0.0;
   double wall_s = 0.0;
   double cpu_s = 0.0;
+  std::vector<double> profile_h_m[4];  // per quadrant: top height per radial bin of d/2
 };
 ReposeResult repose(const ReposeOptions& opts);
 

@@ -1,6 +1,7 @@
 #include "tarsus/env/gravel/validation.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "tarsus/env/gravel/probes.hpp"
 #include "tarsus/env/probes.hpp"
@@ -39,44 +40,123 @@ ValidationResult repose_case() {
   ReposeOptions o;
   o.material = gravel_preset("gravel-8mm");
   const ReposeResult r = repose(o);
+  // Pass band 30–45°: reference 37.5°, tolerance 7.5/37.5 relative.
   ValidationResult v = make_relative_result("gravel/repose/gravel-8mm", "angle_deg", r.angle_deg,
                                             37.5, 7.5 / 37.5,
                                             "REFERENCES.md: loose dry gravel 30–45°");
-  v.note = "pass band 30–45°; column of " + std::to_string(r.particles) + " grains";
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "band 30–45°; pour of %zu grains, heap %.0f mm high, base radius %.0f mm, "
+                "quadrant spread %.1f°",
+                r.particles, 1e3 * r.peak_height_m, 1e3 * r.base_radius_m, r.angle_spread_deg);
+  v.note = buf;
   return v;
 }
 
-GravelEnvironmentOptions default_env() { return GravelEnvironmentOptions{}; }
+// Bed of the drag-vs-depth cases: deeper than the default (90 mm, so the deepest plate at
+// 60 mm = 7.5 d stays 3 d off the floor) and longer along the drag (the failure wedge ahead
+// of the plate must not reach the wall). Its own cache entry: the validation never rebuilds
+// the default bed.
+BedSpec deep_bed() {
+  BedSpec s;
+  s.material = gravel_preset("gravel-8mm");
+  s.container_x_m = 0.30;
+  s.container_y_m = 0.14;
+  s.depth_m = 0.09;
+  return s;
+}
+
+// Small bed of the dt/E sensitivity case (cheap to rebuild with E halved).
+BedSpec small_bed(const GravelParams& m) {
+  BedSpec s;
+  s.material = m;
+  s.container_x_m = 0.16;
+  s.container_y_m = 0.10;
+  s.depth_m = 0.05;
+  return s;
+}
+
+probes::PlateDragOptions drag_options(double depth_m, double width_m, double distance_m) {
+  probes::PlateDragOptions o;
+  o.depth_m = depth_m;
+  o.width_m = width_m;
+  o.distance_m = distance_m;
+  return o;
+}
 
 std::vector<ValidationResult> drag_cases() {
   std::vector<ValidationResult> out;
-  GravelEnvironment env(default_env());
-  // ζ from vertical intrusion of a horizontal plate.
-  env.reset();
+  GravelEnvironmentOptions eo;
+  eo.bed = deep_bed();
+  GravelEnvironment env(eo);
+  // ζ from vertical intrusion of a horizontal plate (40 mm, to 30 mm).
   const IntrusionResult in = plate_intrusion(env);
-  // Drag of a vertical plate (50 mm wide) at several depths.
-  const std::vector<double> depths = {0.015, 0.02, 0.03, 0.04};
+  // Drag of a vertical plate (40 mm wide, 80 mm) at 2.5–7.5 grain diameters.
+  const double width = 0.04;
+  const std::vector<double> depths = {0.02, 0.03, 0.045, 0.06};
   std::vector<double> drag;
+  std::string list;
   for (double d : depths) {
     env.reset();
-    probes::PlateDragOptions o;
-    o.depth_m = d;
-    drag.push_back(probes::plate_drag(env, o).mean_drag_n);
+    drag.push_back(probes::plate_drag(env, drag_options(d, width, 0.08)).mean_drag_n);
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%s%.0f mm %.2f N", list.empty() ? "" : ", ", 1e3 * d,
+                  drag.back());
+    list += buf;
   }
   const double b = fit_power_exponent(depths, drag);
   ValidationResult e = make_relative_result("gravel/plate-drag/depth-exponent", "exponent", b,
                                             2.0, 0.15, "REFERENCES.md (RFT, Li et al. 2013)");
-  e.note = "depths 15–40 mm = 1.9–5 grain diameters: a smaller exponent is expected here";
+  e.note = "F ∝ D^b over 20–60 mm = 2.5–7.5 d (bed 0.30×0.14×0.09 m): " + list;
   out.push_back(e);
-  const double rft = rft_vertical_plate_drag_n(in.zeta, 0.05, 0.03);
-  ValidationResult f = make_relative_result("gravel/plate-drag/rft-30mm", "drag_n", drag[2], rft,
+  const double rft = rft_vertical_plate_drag_n(in.zeta, width, 0.03);
+  ValidationResult f = make_relative_result("gravel/plate-drag/rft-30mm", "drag_n", drag[1], rft,
                                             1.0, "Li, Zhang, Goldman 2013 (ζ from intrusion)");
   // Factor-2 band: error measured as |log2(measured/reference)|.
-  f.error = (drag[2] > 0.0 && rft > 0.0) ? std::abs(std::log2(drag[2] / rft)) : 1e9;
+  f.error = (drag[1] > 0.0 && rft > 0.0) ? std::abs(std::log2(drag[1] / rft)) : 1e9;
   f.pass = f.error <= 1.0;
-  f.note = "zeta " + std::to_string(in.zeta) + "; error = |log2(measured/RFT)|";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "zeta %.3f from intrusion; error = |log2(measured/RFT)|",
+                in.zeta);
+  f.note = buf;
   out.push_back(f);
   return out;
+}
+
+// Mean drag of a 40 mm plate at 25 mm in the small bed of material m, contact step dt_s
+// (0: default).
+double small_bed_drag_n(const GravelParams& m) {
+  GravelEnvironmentOptions eo;
+  eo.bed = small_bed(m);
+  GravelEnvironment env(eo);
+  return probes::plate_drag(env, drag_options(0.025, 0.04, 0.06)).mean_drag_n;
+}
+
+std::vector<ValidationResult> sensitivity_cases() {
+  const GravelParams base = gravel_preset("gravel-8mm");
+  GravelParams half_dt = base;
+  {
+    GravelEnvironmentOptions eo;
+    eo.bed = small_bed(base);
+    GravelEnvironment env(eo);
+    half_dt.time_step_s = 0.5 * env.contact_dt_s();
+  }
+  GravelParams half_e = base;
+  half_e.youngs_modulus_pa = 0.5 * base.youngs_modulus_pa;
+  const double f0 = small_bed_drag_n(base);
+  // Same bed (the step is not in the packing's physics but is in the cache key: the bed
+  // is re-poured with the smaller step as well).
+  const double f_dt = small_bed_drag_n(half_dt);
+  const double f_e = small_bed_drag_n(half_e);
+  const char* src = "REFERENCES.md (Gravel): results must not change materially when E or dt "
+                    "is changed by 2×";
+  ValidationResult a = make_relative_result("gravel/sensitivity/half-dt", "drag_n", f_dt, f0,
+                                            0.10, src);
+  a.note = "40 mm plate at 25 mm, bed 0.16×0.10×0.05 m; dt halved (bed re-poured)";
+  ValidationResult b = make_relative_result("gravel/sensitivity/half-E", "drag_n", f_e, f0,
+                                            0.10, src);
+  b.note = "E halved to 2.5e7 Pa (bed re-poured, step from its stiffness)";
+  return {a, b};
 }
 
 }  // namespace
@@ -87,6 +167,7 @@ std::vector<ValidationCase> gravel_validation_cases() {
       {"gravel/restitution", "gravel", true, [] { return std::vector<ValidationResult>{restitution()}; }},
       {"gravel/repose", "gravel", false, [] { return std::vector<ValidationResult>{repose_case()}; }},
       {"gravel/plate-drag", "gravel", false, [] { return drag_cases(); }},
+      {"gravel/sensitivity", "gravel", false, [] { return sensitivity_cases(); }},
   };
 }
 
