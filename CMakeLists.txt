@@ -35,6 +35,12 @@ find_package(Threads REQUIRED)
 if(TARSUS_WITH_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()
+# MPI evaluator (run/mpi_evaluator.cpp, `--mpi`): on by default when MPI is found.
+find_package(MPI QUIET COMPONENTS CXX)
+option(TARSUS_WITH_MPI "Build the MPI evaluator (tarsus evolve/experiment --mpi)" ${MPI_CXX_FOUND})
+if(TARSUS_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/tarsus/core/version.hpp @ONLY)
 

@@ -1,8 +1,10 @@
 // tarsus evolve [--config F.toml] [--env E] [--generations N] [--population N] [--seed S]
-//               [--threads T] [--out DIR] [--resume] [--json]
+//               [--threads T] [--out DIR] [--resume] [--mpi] [--json]
 // One evolutionary run (DESIGN §2) into a run directory (DESIGN §7). Progress goes to
 // stderr (a bar on a terminal, plain lines otherwise); the summary, or with --json one
 // object {"generations": [{best, mean, worst, ...}], "best_genome": {...}, ...}, to stdout.
+// With --mpi (under mpirun/srun) rank 0 runs the GA and the other ranks evaluate
+// (run/mpi_evaluator.hpp); --threads is then the evaluation threads per worker rank.
 #include <unistd.h>
 
 #include <charconv>
@@ -21,6 +23,9 @@
 #include "tarsus/run/progress.hpp"
 #include "tarsus/run/run_directory.hpp"
 #include "tarsus/run/runner.hpp"
+#if TARSUS_HAVE_MPI
+#include "tarsus/run/mpi_evaluator.hpp"
+#endif
 
 namespace tarsus::cli {
 
@@ -29,6 +34,7 @@ namespace {
 struct EvolveOptions {
   std::string config, env, generations, population, seed, threads, out;
   bool resume = false;
+  bool mpi = false;
   bool json = false;
 };
 
@@ -65,6 +71,18 @@ void validate_with_flags(const run::RunConfig& c, const std::string& source, con
 }
 
 void run_evolve(const EvolveOptions& o) {
+#if TARSUS_HAVE_MPI
+  std::optional<run::MpiSession> mpi;
+  if (o.mpi) {
+    mpi.emplace();
+    if (!mpi->is_root()) {
+      run::mpi_worker_main(*mpi, o.threads.empty() ? 1 : static_cast<int>(parse_int("--threads", o.threads, 0, 4096)));
+      return;
+    }
+  }
+#else
+  if (o.mpi) throw InputError("--mpi", "", "this build has no MPI (install libopenmpi-dev and configure with -DTARSUS_WITH_MPI=ON)");
+#endif
   run::RunConfig c;
   std::string source = "defaults";
   std::optional<run::RunDirectory> dir;
@@ -121,10 +139,23 @@ void run_evolve(const EvolveOptions& o) {
     spec.legs_dir = dir->legs_path();
     spec.legs_format = c.legs_format;
   }
-  run::Evaluator evaluator(factory, c.threads);
   run::ProgressPrinter progress(std::cerr, ::isatty(STDERR_FILENO) != 0);
-  const run::RunResult result = run::run_evolution(
-      spec, store, evaluator, [&](const run::GenerationReport& r, int total) { progress(r, total); });
+  const run::ProgressFn on_generation = [&](const run::GenerationReport& r, int total) { progress(r, total); };
+  run::RunResult result;
+  int threads = 0;
+#if TARSUS_HAVE_MPI
+  if (mpi && mpi->size() > 1) {
+    run::MpiPool pool(*mpi, run::config_to_toml(c), source, {c.env});
+    const auto evaluator = pool.evaluator(0);
+    pool.drive([&] { result = run::run_evolution(spec, store, *evaluator, on_generation); });
+    threads = evaluator->threads();
+  } else
+#endif
+  {
+    run::Evaluator evaluator(factory, c.threads);
+    result = run::run_evolution(spec, store, evaluator, on_generation);
+    threads = evaluator.threads();
+  }
   progress.finish();
 
   if (o.json) {
@@ -132,7 +163,7 @@ void run_evolve(const EvolveOptions& o) {
     j["run_dir"] = dir->root.string();
     j["env"] = c.env;
     j["seed"] = c.seed;
-    j["threads"] = evaluator.threads();
+    j["threads"] = threads;
     j["resumed"] = result.resumed;
     nlohmann::json gens = nlohmann::json::array();
     for (const auto& g : result.generations)
@@ -167,6 +198,7 @@ void setup_evolve(CLI::App& app) {
   sub->add_option("--threads", o->threads, "Evaluation threads, 0 = all cores (results do not depend on it)")->type_name("T");
   sub->add_option("--out", o->out, "Run directory (default runs/evolve)")->type_name("DIR");
   sub->add_flag("--resume", o->resume, "Continue the run in --out DIR where it stopped");
+  sub->add_flag("--mpi", o->mpi, "Evaluate on MPI ranks (run under mpirun/srun; rank 0 runs the GA)");
   sub->add_flag("--json", o->json, "Print the result as one JSON object");
   sub->callback([o] { run_evolve(*o); });
 }

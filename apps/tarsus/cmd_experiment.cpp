@@ -1,6 +1,9 @@
-// tarsus experiment F.toml [--threads T] [--out DIR] [--json]
+// tarsus experiment F.toml [--threads T] [--out DIR] [--resume] [--mpi] [--json]
 // Repeats × environments ([experiment] section) into one run directory; re-running the
-// same command continues a killed experiment (finished runs are skipped).
+// same command continues a killed experiment (finished runs are skipped; --resume says
+// so explicitly, for batch scripts). With --mpi rank 0 drives every run at once and the
+// other ranks evaluate from one shared queue (run/mpi_evaluator.hpp); --threads is then
+// the evaluation threads per worker rank.
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -11,6 +14,11 @@
 #include "command.hpp"
 #include "tarsus/core/error.hpp"
 #include "tarsus/run/experiment.hpp"
+#if TARSUS_HAVE_MPI
+#include <optional>
+
+#include "tarsus/run/mpi_evaluator.hpp"
+#endif
 
 namespace tarsus::cli {
 
@@ -19,10 +27,24 @@ namespace {
 struct ExperimentOptions {
   std::string config, out;
   int threads = -1;
+  bool resume = false;
+  bool mpi = false;
   bool json = false;
 };
 
 void run_experiment_cmd(const ExperimentOptions& o) {
+#if TARSUS_HAVE_MPI
+  std::optional<run::MpiSession> mpi;
+  if (o.mpi) {
+    mpi.emplace();
+    if (!mpi->is_root()) {
+      run::mpi_worker_main(*mpi, o.threads >= 0 ? o.threads : 1);
+      return;
+    }
+  }
+#else
+  if (o.mpi) throw InputError("--mpi", "", "this build has no MPI (install libopenmpi-dev and configure with -DTARSUS_WITH_MPI=ON)");
+#endif
   run::RunConfig c = run::load_config(o.config);
   if (!o.out.empty()) c.out_dir = o.out;
   if (o.threads >= 0) c.threads = o.threads;
@@ -42,10 +64,25 @@ void run_experiment_cmd(const ExperimentOptions& o) {
   } else {
     dir = run::create_run_directory(c.out_dir, c, o.out.empty() ? o.config : "--out");
   }
-  const auto summaries = run::run_experiment(c, dir, c.threads, [&](const run::ExperimentRunSummary& s) {
+  const run::RunFinishedFn on_finished = [&](const run::ExperimentRunSummary& s) {
     std::cerr << s.key.env << " repeat " << s.key.repeat << (s.skipped ? " (already done)" : "")
               << ": best " << format_number(s.best) << " after " << s.generations << " generations\n";
-  });
+  };
+  std::vector<run::ExperimentRunSummary> summaries;
+#if TARSUS_HAVE_MPI
+  if (mpi && mpi->size() > 1) {
+    // One queue for every repeat x environment: all runs are driven at once.
+    run::MpiPool pool(*mpi, run::config_to_toml(c), dir.config_path().string(), c.environments);
+    run::ExperimentExecutor ex;
+    ex.concurrent_runs = static_cast<int>(c.environments.size()) * c.repeats;
+    ex.make_evaluator = [&](std::size_t e) { return pool.evaluator(e); };
+    ex.serve = [&](const std::function<bool()>& finished) { pool.serve(finished); };
+    summaries = run::run_experiment(c, dir, ex, on_finished);
+  } else
+#endif
+  {
+    summaries = run::run_experiment(c, dir, c.threads, on_finished);
+  }
   if (o.json) {
     nlohmann::json runs = nlohmann::json::array();
     for (const auto& s : summaries)
@@ -69,6 +106,9 @@ void setup_experiment(CLI::App& app) {
       ->type_name("F.toml");
   sub->add_option("--threads", o->threads, "Total threads, 0 = all cores")->type_name("T")->check(CLI::Range(0, 4096));
   sub->add_option("--out", o->out, "Run directory (default: [output] dir)")->type_name("DIR");
+  sub->add_flag("--resume", o->resume,
+                 "Continue the experiment in its run directory, or start it (re-running does the same)");
+  sub->add_flag("--mpi", o->mpi, "Evaluate on MPI ranks (run under mpirun/srun; rank 0 drives the runs)");
   sub->add_flag("--json", o->json, "Print a JSON summary");
   sub->callback([o] { run_experiment_cmd(*o); });
 }

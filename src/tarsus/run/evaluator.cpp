@@ -94,7 +94,7 @@ const EvaluationRecord* EvalCache::find(const std::string& key) const {
   return it == map_.end() ? nullptr : &it->second;
 }
 
-CachedBatchResult evaluate_cached(Evaluator& evaluator, EvalCache& cache,
+CachedBatchResult evaluate_cached(BatchEvaluator& evaluator, EvalCache& cache,
                                   const std::vector<const Genome*>& genomes,
                                   const std::vector<EvalContext>& contexts) {
   const std::size_t n = genomes.size();

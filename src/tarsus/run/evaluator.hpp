@@ -27,7 +27,17 @@ struct EvalRequest {
   EvalContext context;
 };
 
-class Evaluator {
+// What the runner calls to score a batch: records[i] for batch[i], whatever the schedule.
+// Implemented by the thread pool below and by MpiEvaluator (run/mpi_evaluator.hpp, built
+// with TARSUS_WITH_MPI), which sends the batch to MPI worker ranks.
+class BatchEvaluator {
+ public:
+  virtual ~BatchEvaluator() = default;
+  virtual int threads() const = 0;  // evaluations that can run at once
+  virtual std::vector<EvaluationRecord> evaluate(const std::vector<EvalRequest>& batch) = 0;
+};
+
+class Evaluator : public BatchEvaluator {
  public:
   // threads ≤ 0: std::thread::hardware_concurrency(). With 1 thread evaluation runs on
   // the calling thread.
@@ -36,8 +46,8 @@ class Evaluator {
   Evaluator(const Evaluator&) = delete;
   Evaluator& operator=(const Evaluator&) = delete;
 
-  int threads() const { return static_cast<int>(objectives_.size()); }
-  std::vector<EvaluationRecord> evaluate(const std::vector<EvalRequest>& batch);
+  int threads() const override { return static_cast<int>(objectives_.size()); }
+  std::vector<EvaluationRecord> evaluate(const std::vector<EvalRequest>& batch) override;
 
   // Exposed for tests: one guarded evaluation.
   static EvaluationRecord evaluate_one(const Objective& objective, const EvalRequest& request);
@@ -79,7 +89,7 @@ struct CachedBatchResult {
 };
 
 // Evaluates genomes[i] with contexts[i], consulting and filling the cache.
-CachedBatchResult evaluate_cached(Evaluator& evaluator, EvalCache& cache,
+CachedBatchResult evaluate_cached(BatchEvaluator& evaluator, EvalCache& cache,
                                   const std::vector<const Genome*>& genomes,
                                   const std::vector<EvalContext>& contexts);
 

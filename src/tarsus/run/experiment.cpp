@@ -18,6 +18,20 @@ std::vector<ExperimentRunSummary> run_experiment(const RunConfig& config, const 
     factories.push_back(builtin_objectives()
                             .get(env, dir.config_path().string(), "experiment.environments")
                             .make(config_to_toml(config), dir.config_path().string()));
+  const int n_runs = static_cast<int>(config.environments.size()) * config.repeats;
+  const int concurrent = std::max(1, std::min(threads, n_runs));
+  const int per_run = std::max(1, threads / concurrent);
+  ExperimentExecutor ex;
+  ex.concurrent_runs = concurrent;
+  ex.make_evaluator = [&](std::size_t e) -> std::unique_ptr<BatchEvaluator> {
+    return std::make_unique<Evaluator>(factories[e], per_run);
+  };
+  return run_experiment(config, dir, ex, on_finished);
+}
+
+std::vector<ExperimentRunSummary> run_experiment(const RunConfig& config, const RunDirectory& dir,
+                                                 const ExperimentExecutor& executor,
+                                                 const RunFinishedFn& on_finished) {
   std::vector<ExperimentRunSummary> runs;
   std::vector<std::size_t> env_of;
   for (std::size_t e = 0; e < config.environments.size(); ++e)
@@ -33,9 +47,9 @@ std::vector<ExperimentRunSummary> run_experiment(const RunConfig& config, const 
     store.set_meta("config_toml", config_to_toml(config));
     for (auto& s : runs) s.skipped = store.run_status(s.key) == std::optional<std::string>("done");
   }
-  const int concurrent = std::max(1, std::min(threads, static_cast<int>(runs.size())));
-  const int per_run = std::max(1, threads / concurrent);
+  const int concurrent = std::max(1, executor.concurrent_runs);
   std::atomic<std::size_t> next{0};
+  std::atomic<int> exited{0};
   std::mutex m;
   std::exception_ptr error;
   auto work = [&] {
@@ -59,8 +73,7 @@ std::vector<ExperimentRunSummary> run_experiment(const RunConfig& config, const 
             spec.legs_prefix = s.key.env + "_r" + std::to_string(s.key.repeat) + "_";
             spec.legs_format = config.legs_format;
           }
-          Evaluator ev(factories[env_of[i]], per_run);
-          run_evolution(spec, store, ev);
+          run_evolution(spec, store, *executor.make_evaluator(env_of[i]));
         }
         const auto stats = store.load_stats(s.key);
         s.generations = stats.empty() ? 0 : stats.back().generation;
@@ -76,7 +89,12 @@ std::vector<ExperimentRunSummary> run_experiment(const RunConfig& config, const 
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 0; t < concurrent; ++t) pool.emplace_back(work);
+  for (int t = 0; t < concurrent; ++t)
+    pool.emplace_back([&] {
+      work();
+      ++exited;
+    });
+  if (executor.serve) executor.serve([&] { return exited.load() == concurrent; });
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
   return runs;

@@ -6,6 +6,7 @@
 // with threads / concurrent evaluation threads. Runs already marked done are skipped and
 // unfinished ones resume, so re-running the command continues a killed experiment.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,5 +28,21 @@ using RunFinishedFn = std::function<void(const ExperimentRunSummary&)>;
 
 std::vector<ExperimentRunSummary> run_experiment(const RunConfig& config, const RunDirectory& dir,
                                                  int threads, const RunFinishedFn& on_finished = {});
+
+// How the runs are executed. The overload above drives min(runs, threads) runs at once,
+// each with a thread-pool Evaluator; the MPI pool (run/mpi_evaluator.hpp) drives every
+// run at once and sends all their batches to one queue of worker ranks.
+struct ExperimentExecutor {
+  int concurrent_runs = 1;  // runs driven at once, each on its own thread
+  // The evaluator of one run of environment config.environments[env_index].
+  std::function<std::unique_ptr<BatchEvaluator>(std::size_t env_index)> make_evaluator;
+  // Optional: runs on the calling thread while the run threads work and returns once
+  // finished() is true (MPI must be driven from the thread that initialised it).
+  std::function<void(const std::function<bool()>& finished)> serve;
+};
+
+std::vector<ExperimentRunSummary> run_experiment(const RunConfig& config, const RunDirectory& dir,
+                                                 const ExperimentExecutor& executor,
+                                                 const RunFinishedFn& on_finished = {});
 
 }  // namespace tarsus::run

@@ -13,7 +13,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-void evaluate_batch(std::vector<evo::Individual>& batch, const RunSpec& spec, Evaluator& ev,
+void evaluate_batch(std::vector<evo::Individual>& batch, const RunSpec& spec, BatchEvaluator& ev,
                     EvalCache& cache, GenerationReport& rep, std::vector<bool>& from_cache) {
   std::vector<const Genome*> genomes;
   std::vector<EvalContext> ctx;
@@ -42,7 +42,7 @@ void write_best_leg(const RunSpec& spec, const std::vector<evo::Individual>& pop
 
 }  // namespace
 
-RunResult run_evolution(const RunSpec& spec, ExperimentStore& store, Evaluator& evaluator,
+RunResult run_evolution(const RunSpec& spec, ExperimentStore& store, BatchEvaluator& evaluator,
                         const ProgressFn& progress) {
   const evo::GaConfig& ga = spec.ga;
   RunResult result;

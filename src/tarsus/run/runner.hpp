@@ -49,7 +49,7 @@ struct RunResult {
 
 using ProgressFn = std::function<void(const GenerationReport&, int total_generations)>;
 
-RunResult run_evolution(const RunSpec& spec, ExperimentStore& store, Evaluator& evaluator,
+RunResult run_evolution(const RunSpec& spec, ExperimentStore& store, BatchEvaluator& evaluator,
                         const ProgressFn& progress = {});
 
 }  // namespace tarsus::run
