@@ -20,6 +20,7 @@
 #include "tarsus/robot/kinematics.hpp"
 #include "tarsus/robot/robot_config.hpp"
 #include "tarsus/sim/evaluate.hpp"
+#include "tarsus/sim/fea_loads.hpp"
 #include "tarsus/sim/vtk.hpp"
 
 namespace tarsus::cli {
@@ -37,6 +38,7 @@ struct EvaluateOptions {
   std::string trace;
   std::string frames;
   int frame_every = 100;
+  bool no_fea = false;
   bool json = false;
 };
 
@@ -77,6 +79,7 @@ void run_evaluate(const EvaluateOptions& opt) {
   env_options.material = opt.soil;
   env_options.material_source = "--soil";
   std::unique_ptr<Environment> env = make_environment(opt.env, env_options);
+  if (!opt.no_fea) config.fea_loads = load_stored_fea_loads(opt.env, opt.soil).loads;  // docs/fea.md
   if (!opt.trace.empty()) check_output_folder(opt.trace, "--trace");
   if (!opt.frames.empty()) {
     check_output_folder(opt.frames, "--frames");
@@ -207,6 +210,7 @@ void setup_evaluate(CLI::App& app) {
   sub->add_option("--frame-every", opt->frame_every, "Steps between frames (1 to 100000)")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
+  sub->add_flag("--no-fea", opt->no_fea, "Skip the FEA screen (default: the environment's stored loads)");
   sub->add_flag("--json", opt->json, "Print a JSON object");
   sub->callback([opt] { run_evaluate(*opt); });
 }

@@ -1,5 +1,5 @@
-// tarsus fea (GENOME.json | --voxels V.json) [--load FX,FY,FZ] [--env E] [--export-inp F.inp]
-//            [--material F.toml] [--solver METHOD] [--json]
+// tarsus fea (GENOME.json | --voxels V.json) [--load FX,FY,FZ] [--env E [--preset P]
+//            [--fea-loads F.toml]] [--export-inp F.inp] [--material F.toml] [--solver METHOD] [--json]
 // The structural screen of one leg (docs/fea.md): top face fixed, the load on the bottom
 // face (or an environment's load case), failure loop, survives or the reason it does not.
 #include <chrono>
@@ -15,11 +15,13 @@
 #include "command.hpp"
 #include "tarsus/core/error.hpp"
 #include "tarsus/core/file_io.hpp"
+#include "tarsus/env/registry.hpp"
 #include "tarsus/fea/calculix.hpp"
 #include "tarsus/fea/screen.hpp"
 #include "tarsus/genome/genome_json.hpp"
 #include "tarsus/shape/connectivity.hpp"
 #include "tarsus/shape/voxelize.hpp"
+#include "tarsus/sim/fea_loads.hpp"
 
 namespace tarsus::cli {
 
@@ -30,6 +32,8 @@ struct FeaOptions {
   std::string voxels;
   std::string load;
   std::string env;
+  std::string preset;
+  std::string fea_loads;
   std::string export_inp;
   std::string material;
   std::string solver = "matrix_free_two_level";
@@ -102,9 +106,13 @@ Vec3 parse_load(const std::string& s) {
   return Vec3((*v)[0], (*v)[1], (*v)[2]);
 }
 
-// TODO(env): environment presets will carry their FEA loads (fea::EnvironmentLoads, made by
-// strides of random legs). Until they do, no environment has a load case.
-std::optional<fea::EnvironmentLoads> environment_loads(const std::string& /*name*/) { return std::nullopt; }
+// The environment preset's stored loads (`tarsus fea-loads` makes them), or a loads file.
+fea::EnvironmentLoads environment_loads(const FeaOptions& o) {
+  make_environment(o.env, {.material = o.preset, .material_source = "--preset"});  // known names
+  return (o.fea_loads.empty() ? load_stored_fea_loads(o.env, o.preset)
+                              : load_fea_loads_file(o.fea_loads, o.env))
+      .loads;
+}
 
 void run_fea(const FeaOptions& o) {
   // 1. Inputs, all validated before anything is computed or written.
@@ -112,6 +120,8 @@ void run_fea(const FeaOptions& o) {
     throw InputError("fea", "", "give exactly one input: GENOME.json or --voxels V.json");
   if (o.load.empty() == o.env.empty())
     throw InputError("fea", "", "give exactly one load: --load FX,FY,FZ or --env E");
+  if (o.env.empty() && !(o.preset.empty() && o.fea_loads.empty()))
+    throw InputError(o.preset.empty() ? "--fea-loads" : "--preset", "", "only with --env E");
   const fea::SolverMethod method = fea::solver_method_from_string(o.solver, "--solver");
   const fea::Material material = o.material.empty() ? fea::pla() : fea::load_material(o.material);
   VoxelGrid grid;
@@ -125,13 +135,7 @@ void run_fea(const FeaOptions& o) {
     loads.name = "--load";
     loads.bottom_force_n = parse_load(o.load);
   } else {
-    const auto env = environment_loads(o.env);
-    if (!env)
-      throw InputError("--env", o.env,
-                       "no FEA load case for environment '" + o.env +
-                           "' yet (the environment presets do not carry fea loads; docs/fea.md); "
-                           "use --load FX,FY,FZ");
-    loads = fea::load_case_from_environment(*env, grid);
+    loads = fea::load_case_from_environment(environment_loads(o), grid);
   }
 
   // 2. Screen.
@@ -194,7 +198,12 @@ void setup_fea(CLI::App& app) {
   sub->add_option("--load", opt->load,
                   "Force in newtons on the bottom face, split equally over its nodes")
       ->type_name("FX,FY,FZ");
-  sub->add_option("--env", opt->env, "Use the environment's FEA load case")->type_name("E");
+  sub->add_option("--env", opt->env, "Use the environment's stored FEA loads (tarsus fea-loads)")
+      ->type_name("E");
+  sub->add_option("--preset", opt->preset, "With --env: the material preset (default: the model's)")
+      ->type_name("P");
+  sub->add_option("--fea-loads", opt->fea_loads, "With --env: a loads file instead of the preset's")
+      ->type_name("F.toml");
   sub->add_option("--export-inp", opt->export_inp, "Write the model as a CalculiX deck")
       ->type_name("F.inp");
   sub->add_option("--material", opt->material, "Material TOML (default: PLA, configs/material/pla.toml)")

@@ -123,11 +123,11 @@ std::string loads_to_toml(const StoredLoads& s) {
   const EnvironmentLoads& l = s.loads;
   const LoadsProvenance& p = s.provenance;
   std::ostringstream o;
-  o << "# FEA loads of environment '" << l.environment << "', preset '" << s.preset << "'.\n"
-    << "# Made by `" << p.command << "` (docs/fea.md): design value = safety_factor ×\n"
-    << "# the " << format_number(p.percentile) << "th percentile of the per-stride peaks over "
-    << p.legs << " random legs. Vectors in the leg's grid frame (y down the leg). Regenerate\n"
-    << "# with the same command; do not edit by hand.\n"
+  o << "# FEA loads of environment '" << l.environment << "', preset '" << s.preset
+    << "' (docs/fea.md). Design value =\n# safety_factor × the " << format_number(p.percentile)
+    << "th percentile of the per-stride peaks over " << p.legs << " random legs.\n"
+    << "# Vectors in the leg's grid frame (y down the leg). Do not edit by hand; regenerate:\n"
+    << "#   " << p.command << "\n"
     << "environment = " << quote(l.environment) << "\n"
     << "preset = " << quote(s.preset) << "\n"
     << "contact_pressure_pa = " << num(l.contact_pressure_pa) << "\n"

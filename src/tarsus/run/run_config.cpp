@@ -141,16 +141,16 @@ RunConfig config_from_toml(const std::string& text, const std::string& source) {
                      std::string(e.description()));
   }
   static const std::vector<std::string> kSections = {"run",   "ga",   "genome", "output", "experiment",
-                                                     "robot", "gait", "env",    "provenance"};
+                                                     "robot", "gait", "env",    "fea", "provenance"};
   toml::table passthrough;
   for (const auto& [k, v] : root) {
     const std::string key(k.str());
     if (std::find(kSections.begin(), kSections.end(), key) == kSections.end())
       throw InputError(source, key,
                        "unknown section (allowed: [run], [ga], [genome], [output], [experiment], "
-                       "[robot], [gait], [env])");
+                       "[robot], [gait], [env], [fea])");
     if (!v.is_table()) throw InputError(source, key, "expected a table [" + key + "], got " + type_name(v));
-    if (key == "robot" || key == "gait" || key == "env") passthrough.insert(key, *v.as_table());
+    if (key == "robot" || key == "gait" || key == "env" || key == "fea") passthrough.insert(key, *v.as_table());
   }
   RunConfig c;
   Section run(root["run"].as_table(), "run", source, {"seed", "env", "threads"});

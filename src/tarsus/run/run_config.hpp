@@ -1,8 +1,9 @@
 #pragma once
 // A run's configuration (TOML; every field documented in configs/default.toml).
 // Sections read here: [run], [ga], [genome], [output], [experiment]. Sections [robot],
-// [gait] and [env] belong to robot/ and env/: they are kept verbatim (re-serialised) and
-// handed to the objective; [provenance] is written by tarsus and ignored when read.
+// [gait], [env] and [fea] belong to robot/, env/ and the stride objective: they are kept
+// verbatim (re-serialised) and handed to the objective; [provenance] is written by tarsus
+// and ignored when read.
 // Unknown sections or keys, wrong types and out-of-range values throw
 // InputError(file, "section.key", "value ... allowed ...").
 #include <cstdint>
@@ -29,7 +30,7 @@ struct RunConfig {
   // [experiment] (tarsus experiment)
   int repeats = 10;
   std::vector<std::string> environments = {"soil", "gravel", "fluid"};
-  // [robot], [gait], [env] as TOML text.
+  // [robot], [gait], [env], [fea] as TOML text.
   std::string passthrough_toml;
 };
 

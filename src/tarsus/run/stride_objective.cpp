@@ -5,6 +5,7 @@
 #include "tarsus/core/error.hpp"
 #include "tarsus/env/registry.hpp"
 #include "tarsus/robot/robot_config.hpp"
+#include "tarsus/sim/fea_loads.hpp"
 
 namespace tarsus::run {
 
@@ -44,6 +45,34 @@ EnvironmentOptions env_options_from_toml(const std::string& text, const std::str
   return o;
 }
 
+// [fea] screen = true|false, loads = "FILE"; the loads when the screen is on.
+std::optional<fea::EnvironmentLoads> fea_loads_from_toml(const std::string& text, const std::string& source,
+                                                         const std::string& environment,
+                                                         const std::string& material) {
+  const toml::table root = toml::parse(text, source);  // already parsed once: valid
+  bool screen = true;
+  std::string loads;
+  if (const toml::table* t = root["fea"].as_table()) {
+    for (const auto& [key, node] : *t) {
+      const std::string k(key.str());
+      if (k == "screen") {
+        if (!node.is_boolean()) throw InputError(source, "fea.screen", "must be true or false");
+        screen = *node.value<bool>();
+      } else if (k == "loads") {
+        if (!node.is_string() || node.value<std::string>()->empty())
+          throw InputError(source, "fea.loads", "must be a non-empty string (a .fea-loads.toml file)");
+        loads = *node.value<std::string>();
+      } else {
+        throw InputError(source, "fea." + k, "unknown key (known: screen, loads)");
+      }
+    }
+  }
+  if (!screen) return std::nullopt;
+  return (loads.empty() ? load_stored_fea_loads(environment, material)
+                        : load_fea_loads_file(loads, environment))
+      .loads;
+}
+
 }  // namespace
 
 ObjectiveFactory make_stride_objective_factory(const std::string& environment,
@@ -55,6 +84,7 @@ ObjectiveFactory make_stride_objective_factory(const std::string& environment,
   check_gait_against_model(config.gait, config.robot, source);
   const EnvironmentOptions options = env_options_from_toml(config_toml, source);
   make_environment(environment, options);  // validates the options once, up front
+  config.fea_loads = fea_loads_from_toml(config_toml, source, environment, options.material);
   return [environment, config, options] {
     return std::make_unique<StrideObjective>(config, make_environment(environment, options));
   };

@@ -5,6 +5,10 @@
 // of configs/robot/*.toml and configs/gait/*.toml one level down) and [env]:
 //   material = "dry-sand"      # preset name or preset TOML path (default: the model's)
 //   grid_spacing_m = 0.0025    # terrain grid (soil)
+// and [fea], the structural screen before each stride (sim/fea_loads.hpp, docs/fea.md):
+//   screen = true              # default; false: no screen
+//   loads = "F.fea-loads.toml" # default: the preset's stored loads,
+//                              # configs/<env>/<preset>.fea-loads.toml (tarsus fea-loads)
 #include <memory>
 #include <string>
 
