@@ -14,7 +14,8 @@
     for (const c of data.fitness) {
       const box = document.createElement('div');
       box.className = 'plot';
-      box.innerHTML = '<h4>' + c.env + ' (' + c.repeat_convergence_generation.length + ' repeats; converged at generation ' +
+      const n = c.repeat_convergence_generation.length;
+      box.innerHTML = '<h4>' + c.env + ' (' + n + (n === 1 ? ' repeat' : ' repeats') + '; converged at generation ' +
         c.convergence_generation + ')</h4>';
       host.appendChild(box);
       const cols = [c.generation];
@@ -60,7 +61,7 @@
     const list = document.getElementById('leg-files');
     for (const leg of data.legs) {
       const li = document.createElement('li');
-      li.innerHTML = '<a href="' + leg.file + '">' + leg.label + '</a> — fitness ' +
+      li.innerHTML = '<a href="' + leg.file + '">' + leg.label + '</a> (<a href="' + leg.page + '">run page</a>) — fitness ' +
         (leg.fitness === null ? 'rejected' : leg.fitness.toPrecision(4)) + ', ' + leg.voxels + ' voxels';
       list.appendChild(li);
     }
@@ -146,6 +147,9 @@
       camera.updateProjectionMatrix();
     });
     (function loop() { controls.update(); renderer.render(scene, camera); requestAnimationFrame(loop); })();
+    // For tests/report/browser_check.mjs: render on demand and read the pixels back.
+    window.tarsusViewer = { renderer: renderer, scene: scene, camera: camera,
+                            meshes: data.legs.filter((l) => l.triangles.length > 0).length };
     window.tarsusViewerReady = true;
   }
 

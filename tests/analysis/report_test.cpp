@@ -1,10 +1,7 @@
 // The report writer: files exist, the embedded JSON parses, nothing written on bad input.
-// Optionally renders the page in headless Chromium (skipped when it is not installed).
 #include "tarsus/analysis/report.hpp"
 
 #include <gtest/gtest.h>
-
-#include <cstdlib>
 
 #include "test_runs.hpp"
 #include "tarsus/core/error.hpp"
@@ -40,7 +37,7 @@ TEST(Report, WritesPageAssetsAndLegs) {
   const fs::path web = fs::path(TARSUS_SOURCE_DIR) / "web";
   if (!fs::exists(web / "node_modules")) GTEST_SKIP() << "web/node_modules missing (npm ci --prefix web)";
   const int files = write_report(c, data, out, web);
-  EXPECT_EQ(files, 1 + 8 + 4);
+  EXPECT_EQ(files, 1 + 8 + 4 + 7 + 4 * 3);  // page, assets, legs, figures, run pages
   for (const char* f : {"index.html", "assets/three.min.js", "assets/OrbitControls.js", "assets/uPlot.iife.min.js",
                         "assets/report.js", "assets/report.css", "legs/a_r0.stl", "legs/b_r1.stl"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -55,17 +52,26 @@ TEST(Report, WritesPageAssetsAndLegs) {
   EXPECT_EQ(j["legs"][0]["triangles"].size() % 3, 0u);
   EXPECT_EQ(j["cross"]["cells"].size(), 4u);
 
-  // Optional: render it (a real browser, the viewer included).
-  if (std::system("command -v chromium >/dev/null 2>&1") != 0) GTEST_SKIP() << "chromium not installed";
-  const fs::path png = out.parent_path() / "tarsus_analysis_report.png";
-  fs::remove(png);
-  const std::string cmd = "timeout 90 chromium --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader "
-                          "--disable-background-networking --disable-component-update --disable-sync --no-first-run "
-                          "--user-data-dir=$(mktemp -d) --screenshot='" + png.string() +
-                          "' --window-size=1400,1000 'file://" + (out / "index.html").string() + "' >/dev/null 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0);
-  EXPECT_TRUE(fs::exists(png));
-  EXPECT_GT(fs::file_size(png), 10000u);
+  // Figures for papers and a page per run (rendered in a browser by tests/cli/report_browser_test.cpp).
+  for (const char* f : {"figures/fitness_a.svg", "figures/fitness_b.svg", "figures/fitness_best.svg",
+                        "figures/cross_evaluation.svg", "figures/voxel_counts.svg", "figures/voxel_agreement.svg",
+                        "figures/reeb_similarity.svg", "figures/run_a_r0.svg", "runs/a_r0.html", "runs/b_r1.html",
+                        "runs/b_r1.genome.json"}) {
+    ASSERT_TRUE(fs::exists(out / f)) << f;
+    const std::string text = tarsus::read_text_file((out / f).string());
+    EXPECT_EQ(text.find("{{"), std::string::npos) << f;
+    EXPECT_EQ(text.find("nan"), std::string::npos) << f;
+  }
+  const std::string run_page = tarsus::read_text_file((out / "runs" / "b_r1.html").string());
+  EXPECT_NE(run_page.find("../assets/report.js"), std::string::npos);
+  EXPECT_NE(run_page.find("[run]"), std::string::npos);  // the config is shown
+  EXPECT_NE(run_page.find("<td>toy</td>"), std::string::npos);  // b's rejections by kind
+  const auto rj = embedded_json(run_page);
+  ASSERT_TRUE(rj.is_object());
+  EXPECT_EQ(rj["legs"].size(), 1u);
+  EXPECT_EQ(rj["legs"][0]["file"], "../legs/b_r1.stl");
+  EXPECT_NE(html.find("href=\"runs/a_r0.html\""), std::string::npos);
+  EXPECT_NE(html.find("href=\"figures/reeb_similarity.svg\""), std::string::npos);
 }
 
 TEST(Report, MissingAssetsRefusedBeforeWriting) {

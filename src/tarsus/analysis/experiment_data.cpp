@@ -56,6 +56,17 @@ ExperimentData load_experiment(const std::vector<std::string>& run_dirs) {
       s.bind(1, key.env).bind(2, key.repeat);
       if (s.step()) r.seed = static_cast<std::uint64_t>(s.column_int(0));
       r.stats = store.load_stats(key);
+      auto q = store.db().prepare(
+          "SELECT status, reject_kind, COUNT(*) FROM individuals WHERE env = ? AND repeat = ? "
+          "GROUP BY status, reject_kind ORDER BY status, reject_kind");
+      q.bind(1, key.env).bind(2, key.repeat);
+      while (q.step()) {
+        const int n = static_cast<int>(q.column_int(2));
+        r.evaluated += n;
+        if (q.column_text(0) == "ok") continue;
+        r.rejected += n;
+        r.rejections.emplace_back(q.column_text(1).empty() ? "unspecified" : q.column_text(1), n);
+      }
       r.last_generation = *last;
       const auto pop = store.load_population(key, *last);
       if (pop.empty()) continue;

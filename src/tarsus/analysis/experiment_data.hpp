@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tarsus/evo/individual.hpp"
@@ -22,6 +23,9 @@ struct RepeatData {
   std::vector<evo::GenerationStats> stats;  // per generation, over the valid survivors
   int last_generation = 0;
   evo::Individual best;     // rank 0 of the last generation
+  int evaluated = 0;        // individuals evaluated (stored), cache hits included
+  int rejected = 0;         // of them rejected
+  std::vector<std::pair<std::string, int>> rejections;  // (reject_kind, count), by kind
   std::string label() const;  // "soil r0" (+ " (dir)" when several directories are given)
   bool show_dir = false;
 };

@@ -1,7 +1,6 @@
 #include "tarsus/analysis/report.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -9,10 +8,14 @@
 #include <utility>
 #include <vector>
 
+#include "tarsus/analysis/html_util.hpp"
 #include "tarsus/analysis/json_util.hpp"
+#include "tarsus/analysis/run_page.hpp"
+#include "tarsus/analysis/svg_figures.hpp"
 #include "tarsus/core/error.hpp"
 #include "tarsus/core/file_io.hpp"
 #include "tarsus/core/version.hpp"
+#include "tarsus/genome/genome_json.hpp"
 #include "tarsus/shape/mesh_io.hpp"
 
 #ifndef TARSUS_WEB_DIR
@@ -37,27 +40,7 @@ const std::vector<std::pair<std::string, std::string>> kAssets = {
     {"report.css", "report.css"},
 };
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
-
-std::string stem_of(const RepeatData& r, std::size_t i) {
-  std::string s = r.env + "_r" + std::to_string(r.repeat);
-  if (r.show_dir) s += "_" + std::to_string(i);
-  for (char& c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) c = '_';
-  return s;
-}
+std::string esc(const std::string& s) { return html_escape(s); }
 
 std::string fmt_p(double p) {
   char b[32];
@@ -147,9 +130,30 @@ std::string voxel_counts_html(const Morphology& m) {
   return s.str();
 }
 
-void replace_all(std::string& s, const std::string& from, const std::string& to) {
-  for (std::size_t pos = s.find(from); pos != std::string::npos; pos = s.find(from, pos + to.size()))
-    s.replace(pos, from.size(), to);
+std::string figures_html(const std::vector<SvgFigure>& figs) {
+  std::ostringstream s;
+  s << "<ul class=\"figures\">";
+  for (const auto& f : figs)
+    s << "<li><a href=\"figures/" << esc(f.file) << "\">" << esc(f.file) << "</a> — " << esc(f.caption) << "</li>";
+  s << "</ul>";
+  return s.str();
+}
+
+std::string run_list_html(const Comparison& c, const ExperimentData& data) {
+  std::ostringstream s;
+  s << "<table class=\"grid\"><thead><tr><th>run</th><th>generations</th><th>best fitness</th><th>voxels</th>"
+       "<th>evaluated</th><th>rejected</th><th>leg</th></tr></thead><tbody>";
+  for (std::size_t i = 0; i < data.repeats.size(); ++i) {
+    const RepeatData& r = data.repeats[i];
+    const std::string stem = leg_stem(r, i);
+    s << "<tr><th><a href=\"runs/" << stem << ".html\">" << esc(r.label()) << "</a></th><td>" << r.last_generation
+      << "</td><td>" << esc(format_mean_se(r.best.record.fitness, std::nan(""))) << "</td><td>"
+      << r.best.record.voxel_count << "</td><td>" << r.evaluated << "</td><td>" << r.rejected
+      << "</td><td>" << (c.morphology.meshes[i].empty() ? "–" : "<a href=\"legs/" + stem + ".stl\">STL</a>")
+      << "</td></tr>";
+  }
+  s << "</tbody></table>";
+  return s.str();
 }
 
 }  // namespace
@@ -159,21 +163,28 @@ fs::path default_web_dir() {
   return TARSUS_WEB_DIR;
 }
 
+std::string leg_stem(const RepeatData& r, std::size_t i) {
+  return file_safe(r.env + "_r" + std::to_string(r.repeat) + (r.show_dir ? "_" + std::to_string(i) : ""));
+}
+
+nlohmann::json leg_json(const Comparison& c, const ExperimentData& data, std::size_t i, const std::string& prefix) {
+  const RepeatData& r = data.repeats[i];
+  const TriangleMesh& mesh = c.morphology.meshes[i];
+  nlohmann::json v = nlohmann::json::array(), f = nlohmann::json::array();
+  for (const auto& p : mesh.vertices)
+    for (int k = 0; k < 3; ++k) v.push_back(std::round(p[k] * 1e5) / 100.0);  // mm, 0.01 mm
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) f.push_back(t[k]);
+  const std::string stem = leg_stem(r, i);
+  return {{"label", r.label()}, {"env", r.env}, {"repeat", r.repeat},
+          {"fitness", json_number(r.best.record.fitness)}, {"voxels", c.morphology.voxel_counts[i]},
+          {"generation", r.last_generation}, {"file", prefix + "legs/" + stem + ".stl"},
+          {"page", prefix + "runs/" + stem + ".html"}, {"vertices_mm", v}, {"triangles", f}};
+}
+
 nlohmann::json report_data(const Comparison& c, const ExperimentData& data) {
   nlohmann::json legs = nlohmann::json::array();
-  for (std::size_t i = 0; i < data.repeats.size(); ++i) {
-    const RepeatData& r = data.repeats[i];
-    const TriangleMesh& mesh = c.morphology.meshes[i];
-    nlohmann::json v = nlohmann::json::array(), f = nlohmann::json::array();
-    for (const auto& p : mesh.vertices)
-      for (int k = 0; k < 3; ++k) v.push_back(std::round(p[k] * 1e5) / 100.0);  // mm, 0.01 mm
-    for (const auto& t : mesh.triangles)
-      for (int k = 0; k < 3; ++k) f.push_back(t[k]);
-    legs.push_back({{"label", r.label()}, {"env", r.env}, {"repeat", r.repeat},
-                    {"fitness", json_number(r.best.record.fitness)}, {"voxels", c.morphology.voxel_counts[i]},
-                    {"generation", r.last_generation}, {"file", "legs/" + stem_of(r, i) + ".stl"},
-                    {"vertices_mm", v}, {"triangles", f}});
-  }
+  for (std::size_t i = 0; i < data.repeats.size(); ++i) legs.push_back(leg_json(c, data, i));
   nlohmann::json curves = nlohmann::json::array();
   for (const auto& x : c.curves) curves.push_back(to_json(x));
   return {{"tarsus_version", kVersion}, {"environments", c.environments}, {"fitness", curves},
@@ -181,8 +192,7 @@ nlohmann::json report_data(const Comparison& c, const ExperimentData& data) {
 }
 
 std::string report_html(const Comparison& c, const ExperimentData& data, const std::string& html_template) {
-  std::string json = report_data(c, data).dump();
-  replace_all(json, "</", "<\\/");  // cannot close the <script> block
+  const std::string json = script_safe(report_data(c, data).dump());
   std::ostringstream runs;
   std::vector<std::string> dirs;
   for (const auto& r : data.repeats)
@@ -198,14 +208,17 @@ std::string report_html(const Comparison& c, const ExperimentData& data, const s
   replace_all(page, "{{AGREEMENT}}", averages_html(c.morphology.agreement_avg, c.environments, " %"));
   replace_all(page, "{{JACCARD}}", averages_html(c.morphology.jaccard_avg, c.environments, ""));
   replace_all(page, "{{REEB}}", averages_html(c.morphology.reeb_avg, c.environments, ""));
+  replace_all(page, "{{RUN_LIST}}", run_list_html(c, data));
+  replace_all(page, "{{FIGURES}}", figures_html(report_figures(c)));
   replace_all(page, "{{DATA}}", json);
   return page;
 }
 
 void check_report_assets(const fs::path& web_dir) {
-  const fs::path tpl = web_dir / "report.html";
-  if (!fs::exists(tpl))
-    throw InputError(tpl.string(), "", "report template missing (the source tree's web/ folder; set TARSUS_WEB_DIR)");
+  for (const char* name : {"report.html", "run.html"})
+    if (!fs::exists(web_dir / name))
+      throw InputError((web_dir / name).string(), "",
+                       "report template missing (the source tree's web/ folder; set TARSUS_WEB_DIR)");
   for (const auto& [src, name] : kAssets)
     if (!fs::exists(web_dir / src))
       throw InputError((web_dir / src).string(), "",
@@ -223,12 +236,21 @@ int write_report(const Comparison& c, const ExperimentData& data, const fs::path
   files.emplace_back(out_dir / "index.html", page);
   for (const auto& [src, name] : kAssets)
     files.emplace_back(out_dir / "assets" / name, read_text_file((web_dir / src).string()));
-  for (std::size_t i = 0; i < data.repeats.size(); ++i)
+  for (const auto& f : report_figures(c)) files.emplace_back(out_dir / "figures" / f.file, f.svg);
+  const std::string run_tpl = read_text_file((web_dir / "run.html").string());
+  for (std::size_t i = 0; i < data.repeats.size(); ++i) {
+    const RepeatData& r = data.repeats[i];
+    const std::string stem = leg_stem(r, i);
     if (!c.morphology.meshes[i].empty())
-      files.emplace_back(out_dir / "legs" / (stem_of(data.repeats[i], i) + ".stl"), mesh_to_stl(c.morphology.meshes[i]));
+      files.emplace_back(out_dir / "legs" / (stem + ".stl"), mesh_to_stl(c.morphology.meshes[i]));
+    files.emplace_back(out_dir / "runs" / (stem + ".html"), run_page_html(c, data, i, run_tpl));
+    files.emplace_back(out_dir / "runs" / (stem + ".genome.json"), genome_to_json(r.best.genome) + "\n");
+    files.emplace_back(out_dir / "figures" / ("run_" + stem + ".svg"),
+                       fitness_svg(repeat_curves(data, i), "Fitness per generation: " + r.label()));
+  }
   std::error_code ec;
-  fs::create_directories(out_dir / "assets", ec);
-  if (!ec) fs::create_directories(out_dir / "legs", ec);
+  for (const char* sub : {"assets", "legs", "figures", "runs"})
+    if (!ec) fs::create_directories(out_dir / sub, ec);
   if (ec) throw InputError("-o", "", "cannot create '" + out_dir.string() + "': " + ec.message());
   // index.html last, so a page never points at assets that are not there yet.
   for (std::size_t k = 1; k < files.size(); ++k) write_file_atomic(files[k].first, files[k].second);
