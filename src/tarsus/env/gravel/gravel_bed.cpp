@@ -1,10 +1,12 @@
 #include "tarsus/env/gravel/gravel_bed.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -24,8 +26,9 @@ std::string spec_text(const BedSpec& s) {
   return os.str();
 }
 
-// Steps until every grain sleeps or max_s passes; returns simulated time.
-double settle(DemWorld& w, double dt, double max_s) {
+}  // namespace
+
+double settle_bed(DemWorld& w, double dt, double max_s) {
   const long n = long(std::ceil(max_s / dt));
   long k = 0;
   for (; k < n; ++k) {
@@ -36,6 +39,8 @@ double settle(DemWorld& w, double dt, double max_s) {
   return double(k) * dt;
 }
 
+namespace {
+double settle(DemWorld& w, double dt, double max_s) { return settle_bed(w, dt, max_s); }
 }  // namespace
 
 std::uint64_t bed_hash(const BedSpec& spec) {
@@ -65,7 +70,7 @@ std::filesystem::path bed_cache_path(const BedSpec& spec, const std::filesystem:
 
 DemWorld make_bed_world(const BedSpec& spec) {
   const double hx = 0.5 * spec.container_x_m, hy = 0.5 * spec.container_y_m;
-  DemBox box{-hx, hx, -hy, hy, 0.0, 2.2 * spec.depth_m + 4.0 * spec.material.diameter_m};
+  DemBox box{-hx, hx, -hy, hy, 0.0, 2.6 * spec.depth_m + 4.0 * spec.material.diameter_m};
   DemSettings s;
   s.sleep = true;
   return DemWorld(dem_material(spec.material), box, s);
@@ -80,25 +85,54 @@ DemWorld prepare_bed(const BedSpec& spec, BedInfo* info) {
   DemWorld w = make_bed_world(spec);
   const GravelParams& g = spec.material;
   const double d_max = g.diameter_m * (1.0 + g.diameter_spread);
-  const double pitch = 1.08 * d_max;
   const double hx = 0.5 * spec.container_x_m, hy = 0.5 * spec.container_y_m;
-  const int nx = int((2.0 * hx - 0.4 * d_max) / pitch);
-  const int ny = int((2.0 * hy - 0.4 * d_max) / pitch);
-  // A simple-cubic pour packs ~0.45 of space with 1.08 pitch; settled beds ~0.6: pour
-  // 1.45× the depth plus a margin, then trim.
-  const int nz = int(std::ceil((1.45 * spec.depth_m + 2.0 * d_max) / pitch));
+  // A loose random cloud (random sequential addition at solid fraction 0.3) collapses
+  // into a random packing. A lattice pour does not: with rolling resistance a grain landing
+  // almost on top of another stays there (the cap μ_r·R*·F_n holds an offset up to μ_r·r/2)
+  // and columns of a simple-cubic stack survive (solid fraction ~0.45 instead of ~0.58).
+  // Height: 1.3× the depth at the settled ~0.58, plus a margin, then trimmed.
+  const double phi0 = 0.3;
+  const double cloud_h = 1.3 * spec.depth_m * 0.58 / phi0 + 2.0 * d_max;
+  const double vg = std::numbers::pi / 6.0 * g.diameter_m * g.diameter_m * g.diameter_m;
+  const int target = int(phi0 * (2.0 * hx) * (2.0 * hy) * cloud_h / vg);
   Rng rng(g.seed, 0x6772617665ull);
-  const double x0 = -0.5 * (nx - 1) * pitch, y0 = -0.5 * (ny - 1) * pitch;
-  const double jitter = 0.5 * (pitch - d_max);
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const double r = 0.5 * g.diameter_m * (1.0 + g.diameter_spread * rng.uniform(-1.0, 1.0));
-        const Vec3 p(x0 + i * pitch + rng.uniform(-jitter, jitter),
-                     y0 + j * pitch + rng.uniform(-jitter, jitter),
-                     0.5 * pitch + k * pitch);
-        w.add_particle(p, r, Vec3(0.0, 0.0, -0.2));
-      }
+  const double lx = 2.0 * hx - d_max, ly = 2.0 * hy - d_max;  // centre ranges (r off walls)
+  const int gx = std::max(1, int(lx / d_max)), gy = std::max(1, int(ly / d_max)),
+            gz = std::max(1, int(cloud_h / d_max));
+  std::vector<int> head(std::size_t(gx) * gy * gz, -1), next;
+  std::vector<Vec3> pos;
+  std::vector<double> rad;
+  auto cell = [&](const Vec3& p, int& a, int& b, int& c) {
+    a = std::min(gx - 1, int((p.x() + 0.5 * lx) / lx * gx));
+    b = std::min(gy - 1, int((p.y() + 0.5 * ly) / ly * gy));
+    c = std::min(gz - 1, int((p.z() - 0.5 * d_max) / cloud_h * gz));
+  };
+  for (long tries = 0; int(pos.size()) < target && tries < 50L * target; ++tries) {
+    const double r = 0.5 * g.diameter_m * (1.0 + g.diameter_spread * rng.uniform(-1.0, 1.0));
+    const Vec3 p(rng.uniform(-0.5 * lx, 0.5 * lx), rng.uniform(-0.5 * ly, 0.5 * ly),
+                 0.5 * d_max + rng.uniform(0.0, cloud_h));
+    int a, b, c;
+    cell(p, a, b, c);
+    bool free = true;
+    for (int k = std::max(0, c - 1); k <= std::min(gz - 1, c + 1) && free; ++k)
+      for (int j = std::max(0, b - 1); j <= std::min(gy - 1, b + 1) && free; ++j)
+        for (int i = std::max(0, a - 1); i <= std::min(gx - 1, a + 1) && free; ++i)
+          for (int q = head[(std::size_t(k) * gy + j) * gx + i]; q >= 0; q = next[q]) {
+            const double lim = r + rad[q];
+            if ((p - pos[q]).squaredNorm() < lim * lim) { free = false; break; }
+          }
+    if (!free) continue;
+    const std::size_t h = (std::size_t(c) * gy + b) * gx + a;
+    next.push_back(head[h]);
+    head[h] = int(pos.size());
+    pos.push_back(p);
+    rad.push_back(r);
+  }
+  // Added bottom-up (better memory order for the first list builds).
+  std::vector<int> order(pos.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = int(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return pos[a].z() < pos[b].z(); });
+  for (int i : order) w.add_particle(pos[i], rad[i], Vec3(0.0, 0.0, -0.2));
   const double dt = bed_time_step_s(w, spec);
   double sim = settle(w, dt, spec.settle_max_s);
   // Trim to the depth (centres above depth − r go), then let the top relax.

@@ -1,7 +1,8 @@
 #pragma once
-// Bed preparation: spheres poured into the container on a jittered lattice, settled until
-// every grain sleeps, trimmed to the material depth, settled again and shifted so the
-// surface is at z = 0 (container centred on the origin, floor at z ≈ −depth). Prepared
+// Bed preparation: a loose random cloud of spheres (random sequential addition) falls into
+// the container and settles until every grain sleeps; it is trimmed to the material depth,
+// settled again and shifted so the surface is at z = 0 (container centred on the origin,
+// floor at z ≈ −depth). Prepared
 // once per material and container and cached in a binary file keyed by a hash of every
 // parameter and the format version; every evaluation loads it.
 #include <filesystem>
@@ -21,7 +22,7 @@ struct BedSpec {
   double settle_max_s = 2.0;     // simulated-time cap of each settling phase
 };
 
-inline constexpr std::uint32_t kBedFormatVersion = 1;
+inline constexpr std::uint32_t kBedFormatVersion = 2;  // 2: random-cloud pour
 
 // FNV-1a 64 of the spec's canonical text and the format version.
 std::uint64_t bed_hash(const BedSpec& spec);
@@ -45,6 +46,9 @@ struct BedInfo {
   bool from_cache = false;
   std::filesystem::path path;
 };
+
+// Steps until every grain sleeps or max_s passes; returns the simulated time.
+double settle_bed(DemWorld& w, double dt, double max_s);
 
 // Pours and settles a bed (no cache).
 DemWorld prepare_bed(const BedSpec& spec, BedInfo* info = nullptr);

@@ -8,7 +8,21 @@ namespace tarsus::gravel {
 GravelEnvironment::GravelEnvironment(const GravelEnvironmentOptions& opts) : opts_(opts) {
   const auto dir = opts_.cache_dir.empty() ? default_cache_dir() : opts_.cache_dir;
   DemWorld w = load_or_prepare_bed(opts_.bed, dir, &info_);
-  prepared_ = serialize_bed(w, opts_.bed);
+  if (opts_.contact_material) {
+    BedSpec run = opts_.bed;
+    run.material = *opts_.contact_material;
+    DemWorld v = make_bed_world(run);
+    std::stringstream ss;
+    w.write_state(ss);
+    v.read_state(ss);
+    v.wake_all();
+    settle_bed(v, bed_time_step_s(v, run), run.settle_max_s);
+    v.sleep_all();
+    opts_.bed = run;
+    prepared_ = serialize_bed(v, opts_.bed);
+  } else {
+    prepared_ = serialize_bed(w, opts_.bed);
+  }
   // Always start from the serialised state, so a fresh bed, a cached one and reset()
   // give bit-identical runs.
   reset();

@@ -4,6 +4,7 @@
 // sub-steps with the body moving at the given velocity; the wrench is the mean over them.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "tarsus/env/environment.hpp"
@@ -17,6 +18,10 @@ struct GravelEnvironmentOptions {
   std::filesystem::path cache_dir;  // empty: default_cache_dir()
   bool sleep = true;                // sleeping far from the leg (docs/gravel.md)
   double max_speed_mps = 20.0;      // a grain faster than this is a blow-up
+  // Sensitivity checks: run the packing of `bed` with other contact parameters (e.g. E or
+  // the step halved). The loaded bed is woken and settled once with them; the contact step
+  // then follows this material.
+  std::optional<GravelParams> contact_material;
 };
 
 class GravelEnvironment : public Environment {

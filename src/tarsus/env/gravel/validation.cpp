@@ -123,11 +123,12 @@ std::vector<ValidationResult> drag_cases() {
   return out;
 }
 
-// Mean drag of a 40 mm plate at 25 mm in the small bed of material m, contact step dt_s
-// (0: default).
+// Mean drag of a 40 mm plate at 25 mm in the small bed of gravel-8mm, run with the contact
+// parameters of m (the same packing, re-settled with them).
 double small_bed_drag_n(const GravelParams& m) {
   GravelEnvironmentOptions eo;
-  eo.bed = small_bed(m);
+  eo.bed = small_bed(gravel_preset("gravel-8mm"));
+  eo.contact_material = m;
   GravelEnvironment env(eo);
   return probes::plate_drag(env, drag_options(0.025, 0.04, 0.06)).mean_drag_n;
 }
@@ -136,26 +137,27 @@ std::vector<ValidationResult> sensitivity_cases() {
   const GravelParams base = gravel_preset("gravel-8mm");
   GravelParams half_dt = base;
   {
-    GravelEnvironmentOptions eo;
-    eo.bed = small_bed(base);
-    GravelEnvironment env(eo);
-    half_dt.time_step_s = 0.5 * env.contact_dt_s();
+    DemWorld w(dem_material(base), DemBox{}, DemSettings{});
+    w.add_particle(Vec3(0.0, 0.0, 0.01), 0.5 * base.diameter_m);
+    half_dt.time_step_s = 0.5 * w.default_time_step_s();
   }
   GravelParams half_e = base;
   half_e.youngs_modulus_pa = 0.5 * base.youngs_modulus_pa;
   const double f0 = small_bed_drag_n(base);
-  // Same bed (the step is not in the packing's physics but is in the cache key: the bed
-  // is re-poured with the smaller step as well).
   const double f_dt = small_bed_drag_n(half_dt);
   const double f_e = small_bed_drag_n(half_e);
   const char* src = "REFERENCES.md (Gravel): results must not change materially when E or dt "
                     "is changed by 2×";
+  char buf[160];
   ValidationResult a = make_relative_result("gravel/sensitivity/half-dt", "drag_n", f_dt, f0,
                                             0.10, src);
-  a.note = "40 mm plate at 25 mm, bed 0.16×0.10×0.05 m; dt halved (bed re-poured)";
+  std::snprintf(buf, sizeof buf,
+                "40 mm plate at 25 mm, bed 0.16×0.10×0.05 m; dt %.3g s instead of %.3g s",
+                half_dt.time_step_s, 2.0 * half_dt.time_step_s);
+  a.note = buf;
   ValidationResult b = make_relative_result("gravel/sensitivity/half-E", "drag_n", f_e, f0,
                                             0.10, src);
-  b.note = "E halved to 2.5e7 Pa (bed re-poured, step from its stiffness)";
+  b.note = "same packing re-settled with E 2.5e7 Pa (step from its stiffness)";
   return {a, b};
 }
 
