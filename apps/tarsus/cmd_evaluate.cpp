@@ -1,11 +1,18 @@
-// tarsus evaluate GENOME.json --env soil [--soil PRESET] [--robot F.toml] [--gait F.toml]
+// tarsus evaluate (GENOME.json | --mesh LEG.stl|LEG.obj [--unit mm|m] [--align]
+//                  [--allow-self-intersection] [--voxels V.json]
+//                  | --voxels V.json) --env soil [--soil PRESET] [--robot F.toml] [--gait F.toml]
 //                 [--trace F.csv] [--frames DIR] [--frame-every N] [--json]
 // One evaluation (DESIGN §1): shape, FEA screen, one stride in the environment; prints the
 // fitness, τ̄, the environment's part of it, δ and per-joint torque statistics.
+// A leg given as a mesh (shape/leg_mesh.hpp: checked, in the grid frame of `tarsus shape`)
+// is voxelised (shape/mesh_voxelize.hpp, or the voxels of --voxels) for δ and the FEA
+// screen and simulated as the mesh itself; a leg given as voxels alone gets its surface
+// built as a genome's would. Repairs of the mesh are printed as warnings on stderr.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -19,6 +26,10 @@
 #include "tarsus/genome/genome_json.hpp"
 #include "tarsus/robot/kinematics.hpp"
 #include "tarsus/robot/robot_config.hpp"
+#include "tarsus/shape/leg_mesh.hpp"
+#include "tarsus/shape/mesh_io.hpp"
+#include "tarsus/shape/mesh_voxelize.hpp"
+#include "tarsus/shape/voxel_json.hpp"
 #include "tarsus/sim/evaluate.hpp"
 #include "tarsus/sim/fea_loads.hpp"
 #include "tarsus/sim/vtk.hpp"
@@ -31,6 +42,11 @@ namespace fs = std::filesystem;
 
 struct EvaluateOptions {
   std::string genome;
+  std::string mesh;
+  std::string unit = "mm";
+  bool align = false;
+  bool allow_self_intersection = false;
+  std::string voxels;
   std::string env = "soil";
   std::string soil;
   std::string robot;
@@ -67,10 +83,60 @@ std::string trace_csv(const StrideResult& s) {
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
+// The leg when it is not a genome: a checked mesh and/or voxels on the study's grid.
+struct LegInput {
+  std::optional<TriangleMesh> mesh;
+  VoxelGrid grid;
+  std::vector<std::string> warnings;
+};
+
+LegInput read_leg_input(const EvaluateOptions& opt, const EvaluationConfig& config) {
+  LegInput in;
+  if (opt.unit != "mm" && opt.unit != "m")
+    throw InputError("--unit", "", "value '" + opt.unit + "' not allowed (mm or m)");
+  if (opt.mesh.empty() && (opt.align || opt.unit != "mm"))
+    throw InputError(opt.align ? "--align" : "--unit", "", "given without --mesh");
+  if (!opt.mesh.empty()) {
+    LegMeshOptions mo;
+    mo.unit_per_m = opt.unit == "m" ? 1.0 : kMillimetresPerMetre;
+    mo.align = opt.align;
+    mo.allow_self_intersection = opt.allow_self_intersection;
+    mo.grid = config.voxelize;
+    LegMesh leg = load_leg_mesh(opt.mesh, mo);
+    in.mesh = std::move(leg.mesh);
+    in.warnings = std::move(leg.warnings);
+  }
+  if (!opt.voxels.empty()) {
+    in.grid = voxel_grid_from_json(read_text_file(opt.voxels), opt.voxels);
+    const VoxelizeOptions& v = config.voxelize;
+    if (in.grid.nx() != v.nx || in.grid.ny() != v.ny || in.grid.nz() != v.nz ||
+        std::abs(in.grid.voxel_size_m() - v.voxel_size_m) > 1e-12)
+      throw InputError(opt.voxels, "dims",
+                       "grid " + std::to_string(in.grid.nx()) + "×" + std::to_string(in.grid.ny()) + "×" +
+                           std::to_string(in.grid.nz()) + " of " + format_number(in.grid.voxel_size_m()) +
+                           " m voxels; evaluation needs the study's " + std::to_string(v.nx) + "×" +
+                           std::to_string(v.ny) + "×" + std::to_string(v.nz) + " grid of " +
+                           format_number(v.voxel_size_m) + " m");
+  } else {
+    in.grid = voxelize_mesh(*in.mesh, config.voxelize);
+  }
+  return in;
+}
+
 void run_evaluate(const EvaluateOptions& opt) {
   // Everything is read and checked before anything is computed or written.
-  const Genome genome = genome_from_json(read_text_file(opt.genome), opt.genome);
+  const bool from_genome = !opt.genome.empty();
+  if (from_genome == (!opt.mesh.empty() || !opt.voxels.empty()))
+    throw InputError("evaluate", "", "give exactly one leg: GENOME.json, or --mesh LEG.stl (with or without --voxels), or --voxels V.json");
+  const std::string leg_name = from_genome ? opt.genome : !opt.mesh.empty() ? opt.mesh : opt.voxels;
+  Genome genome;
+  if (from_genome) genome = genome_from_json(read_text_file(opt.genome), opt.genome);
   EvaluationConfig config;
+  LegInput leg;
+  if (!from_genome) {
+    leg = read_leg_input(opt, config);
+    for (const std::string& w : leg.warnings) std::fprintf(stderr, "warning: %s: %s\n", opt.mesh.c_str(), w.c_str());
+  }
   if (!opt.robot.empty()) config.robot = load_leg_model(opt.robot);
   if (!opt.gait.empty()) config.gait = load_gait(opt.gait);
   check_gait_against_model(config.gait, config.robot,
@@ -101,7 +167,9 @@ void run_evaluate(const EvaluateOptions& opt) {
     };
   }
 
-  const GenomeEvaluation ev = evaluate_genome_detailed(genome, config, *env);
+  const GenomeEvaluation ev =
+      from_genome ? evaluate_genome_detailed(genome, config, *env)
+                  : evaluate_leg_detailed(leg.grid, leg.mesh ? &*leg.mesh : nullptr, config, *env);
   const EvaluationRecord& r = ev.record;
 
   if (!opt.trace.empty()) write_file_atomic(opt.trace, trace_csv(ev.stride));
@@ -126,6 +194,15 @@ void run_evaluate(const EvaluateOptions& opt) {
   if (opt.json) {
     nlohmann::json j;
     j["genome"] = opt.genome;
+    j["leg"] = leg_name;
+    j["input"] = from_genome ? "genome" : opt.mesh.empty() ? "voxels" : opt.voxels.empty() ? "mesh" : "mesh+voxels";
+    if (!from_genome) {
+      j["mesh"] = opt.mesh;
+      j["voxels"] = opt.voxels;
+      j["warnings"] = leg.warnings;
+      j["dropped_floating_voxels"] = ev.dropped_voxels;
+      j["faces"] = ev.mesh.face_count();
+    }
     j["environment"] = opt.env;
     j["status"] = r.ok() ? "ok" : "rejected";
     if (!r.ok()) {
@@ -161,7 +238,7 @@ void run_evaluate(const EvaluateOptions& opt) {
     return;
   }
   std::ostringstream o;
-  o << "genome        " << opt.genome << "\n";
+  o << (from_genome ? "genome        " : opt.mesh.empty() ? "voxels        " : "mesh          ") << leg_name << "\n";
   o << "environment   " << opt.env << (opt.soil.empty() ? "" : " (" + opt.soil + ")") << "\n";
   if (!r.ok()) o << "status        rejected: " << r.reject_kind << " — " << r.reject_reason << "\n";
   char line[256];
@@ -195,8 +272,20 @@ void setup_evaluate(CLI::App& app) {
   auto opt = std::make_shared<EvaluateOptions>();
   CLI::App* sub = app.add_subcommand("evaluate", "Evaluate one genome: shape, FEA screen, one stride");
   sub->add_option("genome", opt->genome, "Genome JSON file ('-' reads standard input)")
-      ->required()
       ->type_name("GENOME.json");
+  sub->add_option("--mesh", opt->mesh,
+                  "Evaluate a leg mesh (STL binary/ASCII or OBJ) in the grid frame of `tarsus shape`: "
+                  "mounting face on y = 0, leg along +y, inside 80×160×80 mm")
+      ->type_name("LEG.stl|LEG.obj");
+  sub->add_option("--unit", opt->unit, "Unit of the --mesh file: mm or m")->capture_default_str();
+  sub->add_flag("--align", opt->align,
+                "Translate the --mesh (no rotation) so its lowest y is 0 and its x/z centre is the grid's");
+  sub->add_flag("--allow-self-intersection", opt->allow_self_intersection,
+                "Evaluate a self-intersecting --mesh with a warning instead of refusing it");
+  sub->add_option("--voxels", opt->voxels,
+                  "Voxels of the leg (`tarsus shape --voxels` JSON): with --mesh, used for δ and the FEA screen "
+                  "instead of voxelising the mesh; alone, the leg is these voxels")
+      ->type_name("V.json");
   sub->add_option("--env", opt->env, "Environment (soil, gravel, fluid as built)")->capture_default_str();
   sub->add_option("--soil", opt->soil, "Soil preset name or preset TOML file (default: the model's)")
       ->type_name("PRESET");

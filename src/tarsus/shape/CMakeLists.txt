@@ -1,4 +1,5 @@
 tarsus_add_module(shape
   SOURCES voxel_grid.cpp connectivity.cpp voxelize.cpp surface.cpp mesh_topology.cpp decimate.cpp
-          mass_properties.cpp mesh_io.cpp bracket.cpp
-  DEPS tarsus::core tarsus::genome OpenMeshCore OpenMeshTools tomlplusplus::tomlplusplus)
+          mass_properties.cpp mesh_io.cpp bracket.cpp mesh_voxelize.cpp self_intersection.cpp
+          leg_mesh.cpp stock_legs.cpp voxel_json.cpp
+  DEPS tarsus::core tarsus::genome nlohmann_json::nlohmann_json OpenMeshCore OpenMeshTools tomlplusplus::tomlplusplus)

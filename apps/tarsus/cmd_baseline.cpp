@@ -1,0 +1,197 @@
+// tarsus baseline --env E [--soil PRESET] [--robot F.toml] [--gait F.toml] [--dir DIR]
+//                 [--out F.json] [--no-fea] [--json]
+// tarsus baseline --write-stl DIR
+// Evaluates the stock tibiae (shape/stock_legs.hpp; baselines/ holds them as STL) in one
+// environment exactly as `tarsus evaluate --mesh baselines/<leg>.stl` does, and prints
+// each leg's fitness, τ̄, the environment's part and δ. --dir evaluates every .stl/.obj
+// file of a folder instead (millimetres). --out writes the JSON (the input of `tarsus
+// compare --baseline`). --write-stl regenerates the stock STL files.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "tarsus/core/error.hpp"
+#include "tarsus/core/file_io.hpp"
+#include "tarsus/env/registry.hpp"
+#include "tarsus/robot/robot_config.hpp"
+#include "tarsus/shape/leg_mesh.hpp"
+#include "tarsus/shape/mesh_io.hpp"
+#include "tarsus/shape/mesh_voxelize.hpp"
+#include "tarsus/shape/stock_legs.hpp"
+#include "tarsus/sim/evaluate.hpp"
+#include "tarsus/sim/fea_loads.hpp"
+
+namespace tarsus::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BaselineOptions {
+  std::string env;
+  std::string soil, robot, gait, dir, out, write_stl;
+  bool no_fea = false;
+  bool json = false;
+};
+
+struct Leg {
+  std::string name, description, file;
+  LegMesh mesh;
+};
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+std::vector<Leg> read_legs(const BaselineOptions& o, const EvaluationConfig& config) {
+  LegMeshOptions mo;
+  mo.grid = config.voxelize;
+  std::vector<Leg> legs;
+  if (o.dir.empty()) {
+    // The stock legs as baselines/*.stl store them (millimetres, float32).
+    for (const StockLeg& s : stock_legs()) {
+      const std::string file = "baselines/" + s.name + ".stl";
+      legs.push_back({s.name, s.description, file, check_leg_mesh(mesh_from_stl(mesh_to_stl(s.mesh), file), file, mo)});
+    }
+    return legs;
+  }
+  if (!fs::is_directory(o.dir)) throw InputError("--dir", "", "'" + o.dir + "' is not a folder");
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(o.dir)) {
+    std::string ext = e.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (e.is_regular_file() && (ext == ".stl" || ext == ".obj")) files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError("--dir", "", "'" + o.dir + "' holds no .stl or .obj file");
+  for (const fs::path& f : files) legs.push_back({f.stem().string(), "", f.string(), load_leg_mesh(f.string(), mo)});
+  return legs;
+}
+
+void run_baseline(const BaselineOptions& o) {
+  if (!o.write_stl.empty()) {
+    if (!o.env.empty() || !o.dir.empty() || !o.out.empty())
+      throw InputError("--write-stl", "", "is used alone (it writes the stock STL files and evaluates nothing)");
+    if (!fs::is_directory(o.write_stl)) throw InputError("--write-stl", "", "'" + o.write_stl + "' is not a folder");
+    const auto legs = stock_legs();
+    std::ostringstream s;
+    for (const StockLeg& leg : legs) {
+      const fs::path p = fs::path(o.write_stl) / (leg.name + ".stl");
+      write_stl(p, leg.mesh);
+      s << "wrote " << p.string() << " (" << leg.mesh.face_count() << " triangles, mm)\n";
+    }
+    print(s.str());
+    return;
+  }
+  if (o.env.empty()) throw InputError("--env", "", "required (soil, gravel, fluid as built)");
+  // Everything read and checked before the first evaluation.
+  EvaluationConfig config;
+  if (!o.robot.empty()) config.robot = load_leg_model(o.robot);
+  if (!o.gait.empty()) config.gait = load_gait(o.gait);
+  check_gait_against_model(config.gait, config.robot,
+                           o.robot.empty() ? std::string("--robot (defaults)") : o.robot);
+  EnvironmentOptions env_options;
+  env_options.material = o.soil;
+  env_options.material_source = "--soil";
+  std::unique_ptr<Environment> env = make_environment(o.env, env_options);
+  if (!o.no_fea) config.fea_loads = load_stored_fea_loads(o.env, o.soil).loads;  // as evaluate
+  if (!o.out.empty()) {
+    const fs::path parent = fs::absolute(fs::path(o.out)).parent_path();
+    if (!fs::is_directory(parent)) throw InputError("--out", "path", "folder '" + parent.string() + "' does not exist");
+  }
+  const std::vector<Leg> legs = read_legs(o, config);
+
+  nlohmann::json rows = nlohmann::json::array();
+  std::string best;
+  double best_fitness = std::numeric_limits<double>::infinity();
+  for (const Leg& leg : legs) {
+    for (const std::string& w : leg.mesh.warnings) std::fprintf(stderr, "warning: %s: %s\n", leg.file.c_str(), w.c_str());
+    const VoxelGrid grid = voxelize_mesh(leg.mesh.mesh, config.voxelize);
+    const GenomeEvaluation ev = evaluate_leg_detailed(grid, &leg.mesh.mesh, config, *env);
+    const EvaluationRecord& r = ev.record;
+    nlohmann::json j = {{"leg", leg.name},
+                        {"file", leg.file},
+                        {"status", r.ok() ? "ok" : "rejected"},
+                        {"fitness", number_or_null(r.fitness)},
+                        {"torque_mean_nm", r.torque_mean_nm},
+                        {"env_torque_mean_nm", r.env_torque_mean_nm},
+                        {"occupancy_percent", r.occupancy_percent},
+                        {"voxel_count", r.voxel_count},
+                        {"tibia_mass_kg", ev.tibia.mass_kg},
+                        {"faces", leg.mesh.mesh.face_count()},
+                        {"fea_screened", ev.fea_screened},
+                        {"time_s", r.time_shape_s + r.time_fea_s + r.time_sim_s}};
+    if (!leg.description.empty()) j["description"] = leg.description;
+    if (!r.ok()) {
+      j["reject_kind"] = r.reject_kind;
+      j["reject_reason"] = r.reject_reason;
+    }
+    if (!leg.mesh.warnings.empty()) j["warnings"] = leg.mesh.warnings;
+    if (r.ok() && r.fitness < best_fitness) {
+      best_fitness = r.fitness;
+      best = leg.name;
+    }
+    rows.push_back(std::move(j));
+  }
+  nlohmann::json out = {{"environment", o.env},
+                        {"material", o.soil},
+                        {"fea_screen", !o.no_fea},
+                        {"legs", rows},
+                        {"best", best.empty() ? nlohmann::json() : nlohmann::json(best)},
+                        {"best_fitness", number_or_null(best_fitness)}};
+  if (!o.out.empty()) write_file_atomic(o.out, out.dump(2) + "\n");
+  if (o.json) {
+    print(out.dump(2) + "\n");
+    return;
+  }
+  std::ostringstream s;
+  s << "environment  " << o.env << (o.soil.empty() ? "" : " (" + o.soil + ")") << "\n";
+  s << "leg                    fitness   τ̄ N·m   env τ̄ N·m   δ %   voxels  mass g   stride s\n";
+  char line[256];
+  for (const auto& j : rows) {
+    const bool ok = j["status"] == "ok";
+    char fitness[32] = "rejected";
+    if (ok) std::snprintf(fitness, sizeof fitness, "%.5g", j["fitness"].get<double>());
+    std::snprintf(line, sizeof line, "%-20s %9s %8.4f %11.4f %6.3f %8d %7.1f %10.1f\n",
+                  j["leg"].get<std::string>().c_str(), fitness,
+                  j["torque_mean_nm"].get<double>(), j["env_torque_mean_nm"].get<double>(),
+                  j["occupancy_percent"].get<double>(), j["voxel_count"].get<int>(),
+                  1e3 * j["tibia_mass_kg"].get<double>(), j["time_s"].get<double>());
+    s << line;
+    if (!ok) s << "    " << j["reject_kind"].get<std::string>() << ": " << j["reject_reason"].get<std::string>() << "\n";
+  }
+  s << "best         " << (best.empty() ? std::string("none (all rejected)") : best) << "\n";
+  if (!o.out.empty()) s << "wrote        " << o.out << "\n";
+  print(s.str());
+}
+
+void setup_baseline(CLI::App& app) {
+  auto o = std::make_shared<BaselineOptions>();
+  CLI::App* sub = app.add_subcommand("baseline", "Evaluate the stock tibiae (baselines/) in one environment");
+  sub->add_option("--env", o->env, "Environment (soil, gravel, fluid as built)");
+  sub->add_option("--soil", o->soil, "Material preset name or preset TOML file (default: the model's)")
+      ->type_name("PRESET");
+  sub->add_option("--robot", o->robot, "Robot leg TOML")->type_name("F.toml");
+  sub->add_option("--gait", o->gait, "Gait TOML")->type_name("F.toml");
+  sub->add_option("--dir", o->dir, "Evaluate every .stl/.obj (mm, grid frame) in DIR instead of the stock legs")
+      ->type_name("DIR");
+  sub->add_option("--out", o->out, "Also write the JSON to F.json (input of `tarsus compare --baseline`)")
+      ->type_name("F.json");
+  sub->add_option("--write-stl", o->write_stl, "Write the stock legs as STL (mm) into DIR and stop")
+      ->type_name("DIR");
+  sub->add_flag("--no-fea", o->no_fea, "Skip the FEA screen (default: the environment's stored loads)");
+  sub->add_flag("--json", o->json, "Print a JSON object");
+  sub->callback([o] { run_baseline(*o); });
+}
+
+}  // namespace
+
+TARSUS_COMMAND(130, setup_baseline);
+
+}  // namespace tarsus::cli
