@@ -33,6 +33,7 @@ std::vector<ValidationCase> all_cases() {
   add(fea::fea_validation_cases());
   add(env_validation_cases());
   add(gravel::gravel_validation_cases());
+  add(fluid::fluid_validation_cases());
   add(analysis_validation_cases());
   // gravel and fluid cases go here when those modules exist.
   return cases;

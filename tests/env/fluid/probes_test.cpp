@@ -24,5 +24,20 @@ TEST(DamBreak, SmallColumnFollowsMartinMoyce) {
   EXPECT_LT(dam_break_max_error(r, 1.0), 0.25);
 }
 
+// A resting column (80 × 80 mm, 60 mm of water, 3 072 particles) is hydrostatic: the
+// layer means of the time-averaged pressure (0.2 s after 0.3 s of relaxation), away from
+// the walls' kernel support, match the weight of the water above per unit area.
+TEST(RestingColumn, PressureProfileIsHydrostatic) {
+  const FluidParams p;
+  const RestingColumnResult r = resting_column(p);
+  ASSERT_GE(r.profile.size(), 8u);
+  EXPECT_LT(r.rms_pressure_error, 0.02);
+  EXPECT_LT(r.max_pressure_error, 0.03);
+  EXPECT_NEAR(r.pressure_gradient_pa_per_m, p.density_kg_per_m3 * p.gravity_mps2,
+              0.05 * p.density_kg_per_m3 * p.gravity_mps2);
+  EXPECT_EQ(r.truncated_neighbours, 0);
+  EXPECT_LT(r.max_speed_mps, 0.1);
+}
+
 }  // namespace
 }  // namespace tarsus::fluid

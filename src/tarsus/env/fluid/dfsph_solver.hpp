@@ -123,6 +123,8 @@ class DfsphSolver {
   Vec3 velocity(std::size_t i) const { return {vx_[i], vy_[i], vz_[i]}; }
   void set_velocity(std::size_t i, const Vec3& v) { vx_[i] = v.x(); vy_[i] = v.y(); vz_[i] = v.z(); }
   double density_ratio(std::size_t i) const { return rho_[i]; }
+  // Fluid neighbours of particle i within the support in the last step.
+  int fluid_neighbours(std::size_t i) const { return nf_count_[i]; }
   // Pressure of the last step, p = ρ0 Σ κ over both solvers' iterations (Pa).
   double pressure_pa(std::size_t i) const { return params_.density_kg_per_m3 * kappa_sum_[i]; }
   const FluidParams& params() const { return params_; }

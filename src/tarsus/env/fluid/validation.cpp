@@ -20,6 +20,22 @@ std::vector<ValidationCase> fluid_validation_cases() {
                              "layer means beside the box; max |p − ρgd|/(ρgH) = " +
                                  format_number(r.max_pressure_error))};
   }});
+  cases.push_back({"fluid/resting-column", "env", true, [] {
+    const FluidParams p = fluid_preset("water");
+    const RestingColumnResult r = resting_column(p);
+    ValidationResult v;
+    v.name = "fluid/hydrostatic/resting-column";
+    v.quantity = "layer_pressure_rms_error";
+    v.measured = r.rms_pressure_error;
+    v.reference = 0.0;
+    v.error = v.measured;
+    v.tolerance = 0.02;
+    v.pass = v.error <= v.tolerance;
+    v.reference_source = "hydrostatics: weight of the water above per unit area (ρ g d)";
+    v.note = "80 mm column, 60 mm deep, layer means over 0.2 s, relative to ρgH; max " +
+             format_number(r.max_pressure_error);
+    return std::vector<ValidationResult>{v};
+  }});
   cases.push_back({"fluid/dam-break", "env", true, [] {
     const FluidParams p = fluid_preset("water");
     const DamBreakResult r = dam_break(p);
