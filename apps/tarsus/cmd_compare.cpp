@@ -1,4 +1,4 @@
-// tarsus compare RUN_DIR... [--threads T] [--json]
+// tarsus compare RUN_DIR... [--threads T] [--baseline F.json]... [--json]
 // The experiment summary (analysis/compare.hpp): fitness and convergence per environment,
 // Mann-Whitney tests between environments, the cross-evaluation table, voxel and
 // Reeb-graph similarity.
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "tarsus/analysis/baseline_comparison.hpp"
 #include "tarsus/analysis/compare.hpp"
 #include "tarsus/analysis/experiment_data.hpp"
 
@@ -16,6 +17,7 @@ namespace {
 
 struct CompareOptions {
   std::vector<std::string> run_dirs;
+  std::vector<std::string> baselines;
   int threads = 0;
   bool json = false;
 };
@@ -28,10 +30,16 @@ void setup_compare(CLI::App& app) {
       ->required()->type_name("RUN_DIR...");
   sub->add_option("--threads", o->threads, "Evaluation threads for the cross table, 0 = all cores")
       ->type_name("T")->check(CLI::NonNegativeNumber);
+  sub->add_option("--baseline", o->baselines,
+                  "Stock-leg results (`tarsus baseline --env E --out F.json`): evolved best vs best stock leg")
+      ->type_name("F.json");
   sub->add_flag("--json", o->json, "Print the summary as one JSON object");
   sub->callback([o] {
+    std::vector<analysis::BaselineSet> sets;
+    for (const auto& f : o->baselines) sets.push_back(analysis::read_baseline_file(f));
     const auto data = analysis::load_experiment(o->run_dirs);
-    const auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads);
+    auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads);
+    c.baselines = analysis::compare_with_baselines(data, sets);
     print(o->json ? analysis::to_json(c).dump(2) + "\n" : analysis::to_text(c));
   });
 }

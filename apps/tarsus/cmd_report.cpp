@@ -1,4 +1,4 @@
-// tarsus report RUN_DIR... -o DIR [--threads T] [--json]
+// tarsus report RUN_DIR... -o DIR [--threads T] [--baseline F.json]... [--json]
 // A self-contained HTML report (analysis/report.hpp, docs/report.md): fitness plots with
 // standard-error bands, the cross-evaluation and morphology tables, a three.js viewer of
 // the best legs. Open DIR/index.html in a browser; no network needed.
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "tarsus/analysis/baseline_comparison.hpp"
 #include "tarsus/analysis/compare.hpp"
 #include "tarsus/analysis/experiment_data.hpp"
 #include "tarsus/analysis/report.hpp"
@@ -19,6 +20,7 @@ namespace {
 struct ReportOptions {
   std::vector<std::string> run_dirs;
   std::string out;
+  std::vector<std::string> baselines;
   int threads = 0;
   bool json = false;
 };
@@ -32,11 +34,17 @@ void setup_report(CLI::App& app) {
       ->required()->type_name("DIR");
   sub->add_option("--threads", o->threads, "Evaluation threads for the cross table, 0 = all cores")
       ->type_name("T")->check(CLI::NonNegativeNumber);
+  sub->add_option("--baseline", o->baselines,
+                  "Stock-leg results (`tarsus baseline --env E --out F.json`): evolved best vs best stock leg")
+      ->type_name("F.json");
   sub->add_flag("--json", o->json, "Print what was written as JSON");
   sub->callback([o] {
     analysis::check_report_assets(analysis::default_web_dir());
+    std::vector<analysis::BaselineSet> sets;
+    for (const auto& f : o->baselines) sets.push_back(analysis::read_baseline_file(f));
     const auto data = analysis::load_experiment(o->run_dirs);
-    const auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads);
+    auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads);
+    c.baselines = analysis::compare_with_baselines(data, sets);
     const int files = analysis::write_report(c, data, o->out, analysis::default_web_dir());
     const std::string index = o->out + "/index.html";
     if (o->json)

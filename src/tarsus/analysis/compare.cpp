@@ -125,7 +125,10 @@ nlohmann::json to_json(const Comparison& c) {
     tests.push_back({{"metric", t.metric}, {"a", t.env_a}, {"b", t.env_b}, {"u", t.result.u},
                      {"p", t.result.p}, {"method", to_string(t.result.method_used)},
                      {"significant", t.result.p < 0.05}});
+  nlohmann::json baselines = nlohmann::json::array();
+  for (const auto& b : c.baselines) baselines.push_back(to_json(b));
   return {{"environments", c.environments},
+          {"baselines", baselines},
           {"convergence_definition", "first generation after which the mean best fitness stays within 1% of its final value"},
           {"fitness", curves},
           {"final_fitness_tests", tests},
@@ -156,6 +159,7 @@ std::string to_text(const Comparison& c) {
       s << buf;
     }
   }
+  if (!c.baselines.empty()) s << "\n" << baseline_table_text(c.baselines);
   s << "\n" << to_text(c.cross) << "\n" << to_text(c.morphology);
   return s.str();
 }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tarsus/analysis/baseline_comparison.hpp"
 #include "tarsus/analysis/cross_evaluation.hpp"
 #include "tarsus/analysis/experiment_data.hpp"
 #include "tarsus/analysis/mann_whitney.hpp"
@@ -46,6 +47,7 @@ struct Comparison {
   std::vector<EnvironmentTest> tests;
   CrossTable cross;
   Morphology morphology;
+  std::vector<BaselineComparison> baselines;  // set by the caller (--baseline; baseline_comparison.hpp)
 };
 
 Comparison compare(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,

@@ -101,6 +101,7 @@ std::string fitness_table_html(const Comparison& c) {
     s << "</small></td></tr>";
   }
   s << "</tbody></table>";
+  s << baseline_table_html(c.baselines);  // baseline_comparison.hpp; empty without --baseline
   if (!c.tests.empty()) {
     s << "<h3>Mann–Whitney U between environments (final fitness, two-sided)</h3>"
          "<table class=\"grid\"><thead><tr><th>metric</th><th>a</th><th>b</th><th>U</th><th>p</th></tr></thead><tbody>";

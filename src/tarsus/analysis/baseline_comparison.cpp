@@ -1,0 +1,185 @@
+#include "tarsus/analysis/baseline_comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "tarsus/analysis/json_util.hpp"
+#include "tarsus/core/error.hpp"
+#include "tarsus/core/file_io.hpp"
+
+namespace tarsus::analysis {
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+BaselineSet baseline_set_from_json(const std::string& text, const std::string& source) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(source, "", std::string("not valid JSON: ") + e.what());
+  }
+  if (!j.is_object() || !j.contains("environment") || !j["environment"].is_string() || !j.contains("legs") ||
+      !j["legs"].is_array())
+    throw InputError(source, "", "not a `tarsus baseline --json` output (needs environment and legs)");
+  BaselineSet s;
+  s.source = source;
+  s.environment = j["environment"].get<std::string>();
+  if (j.contains("material") && j["material"].is_string()) s.material = j["material"].get<std::string>();
+  for (std::size_t i = 0; i < j["legs"].size(); ++i) {
+    const auto& l = j["legs"][i];
+    const std::string f = "legs[" + std::to_string(i) + "]";
+    if (!l.is_object() || !l.contains("leg") || !l["leg"].is_string() || !l.contains("status") ||
+        !l["status"].is_string())
+      throw InputError(source, f, "needs leg and status");
+    StockResult r;
+    r.leg = l["leg"].get<std::string>();
+    r.ok = l["status"] == "ok";
+    r.fitness = std::numeric_limits<double>::infinity();
+    if (r.ok) {
+      if (!l.contains("fitness") || !l["fitness"].is_number() || !std::isfinite(l["fitness"].get<double>()) ||
+          l["fitness"].get<double>() <= 0.0)
+        throw InputError(source, f + ".fitness", "must be a positive number for an ok leg");
+      r.fitness = l["fitness"].get<double>();
+    }
+    if (l.contains("torque_mean_nm") && l["torque_mean_nm"].is_number()) r.torque_mean_nm = l["torque_mean_nm"];
+    if (l.contains("occupancy_percent") && l["occupancy_percent"].is_number())
+      r.occupancy_percent = l["occupancy_percent"];
+    s.legs.push_back(r);
+  }
+  return s;
+}
+
+BaselineSet read_baseline_file(const std::string& path) {
+  return baseline_set_from_json(read_text_file(path), path);
+}
+
+std::vector<BaselineComparison> compare_with_baselines(const ExperimentData& data,
+                                                       const std::vector<BaselineSet>& sets) {
+  for (const BaselineSet& s : sets)
+    if (std::find(data.environments.begin(), data.environments.end(), s.environment) == data.environments.end())
+      throw InputError(s.source, "environment",
+                       "'" + s.environment + "' has no repeat in the runs given");
+  std::vector<BaselineComparison> out;
+  for (const std::string& env : data.environments) {
+    const BaselineSet* set = nullptr;
+    for (const BaselineSet& s : sets)
+      if (s.environment == env) set = &s;
+    if (set == nullptr) continue;
+    BaselineComparison c;
+    c.env = env;
+    c.baseline_source = set->source;
+    for (int i : data.of_env(env)) {
+      const double f = data.repeats[static_cast<std::size_t>(i)].best.record.fitness;
+      if (std::isfinite(f)) c.repeat_best.push_back(f);
+    }
+    c.best_stock_fitness = std::numeric_limits<double>::infinity();
+    for (const StockResult& r : set->legs) {
+      if (!r.ok) continue;
+      c.stock_fitness.push_back(r.fitness);
+      if (r.fitness < c.best_stock_fitness) {
+        c.best_stock_fitness = r.fitness;
+        c.best_stock_leg = r.leg;
+      }
+    }
+    c.evolved_best = c.repeat_best.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                           : *std::min_element(c.repeat_best.begin(), c.repeat_best.end());
+    const bool have_stock = !c.stock_fitness.empty();
+    c.ratio = have_stock ? c.evolved_best / c.best_stock_fitness : std::numeric_limits<double>::quiet_NaN();
+    c.median_ratio = have_stock ? median(c.repeat_best) / c.best_stock_fitness : std::numeric_limits<double>::quiet_NaN();
+    for (double x : c.repeat_best) c.repeats_beating_best_stock += have_stock && x < c.best_stock_fitness ? 1 : 0;
+    c.tested = have_stock && !c.repeat_best.empty();
+    if (c.tested) {
+      c.less = mann_whitney_u(c.repeat_best, c.stock_fitness, Alternative::kLess);
+      c.two_sided = mann_whitney_u(c.repeat_best, c.stock_fitness, Alternative::kTwoSided);
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+nlohmann::json to_json(const BaselineComparison& c) {
+  nlohmann::json j = {{"environment", c.env},
+                      {"baseline_file", c.baseline_source},
+                      {"repeat_best", json_numbers(c.repeat_best)},
+                      {"stock_fitness", json_numbers(c.stock_fitness)},
+                      {"best_stock_leg", c.best_stock_leg},
+                      {"best_stock_fitness", json_number(c.best_stock_fitness)},
+                      {"evolved_best", json_number(c.evolved_best)},
+                      {"ratio", json_number(c.ratio)},
+                      {"median_ratio", json_number(c.median_ratio)},
+                      {"repeats_beating_best_stock", c.repeats_beating_best_stock}};
+  if (c.tested) {
+    j["mann_whitney"] = {{"x", "repeats' best fitness"},
+                         {"y", "stock legs' fitness"},
+                         {"u1", c.less.u},
+                         {"p_less", c.less.p},
+                         {"p_two_sided", c.two_sided.p},
+                         {"method", to_string(c.less.method_used)}};
+  } else {
+    j["mann_whitney"] = nullptr;
+  }
+  return j;
+}
+
+std::string baseline_table_text(const std::vector<BaselineComparison>& cs) {
+  if (cs.empty()) return "";
+  std::string s = "Evolved best against the best stock leg (fitness, lower is better; Mann-Whitney x = repeats' best, "
+                  "y = stock legs, H1 evolved < stock)\n";
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "  %-10s %-22s %10s %12s %7s %8s %9s %10s %10s\n", "env", "best stock leg", "stock",
+                "evolved best", "ratio", "median", "beat it", "p (less)", "p (2-sided)");
+  s += buf;
+  for (const BaselineComparison& c : cs) {
+    const std::string beat = std::to_string(c.repeats_beating_best_stock) + "/" + std::to_string(c.repeat_best.size());
+    std::snprintf(buf, sizeof buf, "  %-10s %-22s %10.4g %12.4g %7.3f %8.3f %9s %10.3g %10.3g\n", c.env.c_str(),
+                  c.best_stock_leg.empty() ? "(all rejected)" : c.best_stock_leg.c_str(), c.best_stock_fitness,
+                  c.evolved_best, c.ratio, c.median_ratio, beat.c_str(), c.tested ? c.less.p : std::nan(""),
+                  c.tested ? c.two_sided.p : std::nan(""));
+    s += buf;
+  }
+  return s;
+}
+
+std::string baseline_table_html(const std::vector<BaselineComparison>& cs) {
+  if (cs.empty()) return "";
+  auto esc = [](const std::string& t) {
+    std::string o;
+    for (char ch : t) o += ch == '<' ? "&lt;" : ch == '>' ? "&gt;" : ch == '&' ? "&amp;" : std::string(1, ch);
+    return o;
+  };
+  auto num = [](double v, const char* f) {
+    if (!std::isfinite(v)) return std::string("–");
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return std::string(b);
+  };
+  std::string s =
+      "<h3>Evolved best against the best stock leg</h3><p>Fitness, lower is better. Ratio = evolved best / best "
+      "stock leg; Mann–Whitney U of the repeats' best fitness (x) against the stock legs' fitness (y), H1: x &lt; y "
+      "(docs/baselines.md).</p><table class=\"grid\"><thead><tr><th>environment</th><th>best stock leg</th>"
+      "<th>stock fitness</th><th>evolved best</th><th>ratio</th><th>median ratio</th><th>repeats below it</th>"
+      "<th>U</th><th>p (less)</th><th>p (two-sided)</th></tr></thead><tbody>";
+  for (const BaselineComparison& c : cs) {
+    s += "<tr><th>" + esc(c.env) + "</th><td>" + esc(c.best_stock_leg.empty() ? "(all rejected)" : c.best_stock_leg) +
+         "</td><td>" + num(c.best_stock_fitness, "%.4g") + "</td><td>" + num(c.evolved_best, "%.4g") + "</td><td>" +
+         num(c.ratio, "%.3f") + "</td><td>" + num(c.median_ratio, "%.3f") + "</td><td>" +
+         std::to_string(c.repeats_beating_best_stock) + "/" + std::to_string(c.repeat_best.size()) + "</td><td>" +
+         (c.tested ? num(c.less.u, "%g") : "–") + "</td><td>" + (c.tested ? num(c.less.p, "%.3g") : "–") +
+         (c.tested && c.less.p < 0.05 ? " *" : "") + "</td><td>" + (c.tested ? num(c.two_sided.p, "%.3g") : "–") +
+         "</td></tr>";
+  }
+  return s + "</tbody></table>";
+}
+
+}  // namespace tarsus::analysis

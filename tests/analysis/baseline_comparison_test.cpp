@@ -1,0 +1,64 @@
+// Evolved best against the stock legs: ratio, counts and the one-sided Mann–Whitney test.
+#include <gtest/gtest.h>
+
+#include "tarsus/analysis/baseline_comparison.hpp"
+#include "tarsus/core/error.hpp"
+
+namespace tarsus::analysis {
+namespace {
+
+ExperimentData data_with(const std::string& env, const std::vector<double>& bests) {
+  ExperimentData d;
+  d.environments = {env};
+  for (std::size_t r = 0; r < bests.size(); ++r) {
+    RepeatData rd;
+    rd.env = env;
+    rd.repeat = static_cast<int>(r);
+    rd.best.record.fitness = bests[r];
+    d.repeats.push_back(rd);
+  }
+  return d;
+}
+
+const char* kSoil = R"({"environment": "soil", "material": "", "legs": [
+  {"leg": "a", "status": "ok", "fitness": 1.3, "torque_mean_nm": 0.67, "occupancy_percent": 4.7},
+  {"leg": "b", "status": "ok", "fitness": 1.8},
+  {"leg": "c", "status": "rejected", "fitness": null},
+  {"leg": "d", "status": "ok", "fitness": 1.15}]})";
+
+TEST(BaselineComparison, RatioCountsAndOneSidedTest) {
+  const BaselineSet set = baseline_set_from_json(kSoil, "soil.json");
+  ASSERT_EQ(set.legs.size(), 4u);
+  const auto cs = compare_with_baselines(data_with("soil", {0.9, 1.0, 1.2, 0.8}), {set});
+  ASSERT_EQ(cs.size(), 1u);
+  const BaselineComparison& c = cs[0];
+  EXPECT_EQ(c.best_stock_leg, "d");
+  EXPECT_DOUBLE_EQ(c.best_stock_fitness, 1.15);
+  EXPECT_EQ(c.stock_fitness.size(), 3u);  // the rejected leg is left out
+  EXPECT_DOUBLE_EQ(c.evolved_best, 0.8);
+  EXPECT_DOUBLE_EQ(c.ratio, 0.8 / 1.15);
+  EXPECT_DOUBLE_EQ(c.median_ratio, 0.95 / 1.15);
+  EXPECT_EQ(c.repeats_beating_best_stock, 3);
+  ASSERT_TRUE(c.tested);
+  // x = {0.9, 1.0, 1.2, 0.8}, y = {1.3, 1.8, 1.15}: U1 = 1 (1.2 > 1.15), exact one-sided
+  // p = P(U ≤ 1) = 2 / C(7, 3) = 2/35 (SciPy: mannwhitneyu(x, y, alternative='less')).
+  EXPECT_DOUBLE_EQ(c.less.u, 1.0);
+  EXPECT_NEAR(c.less.p, 2.0 / 35.0, 1e-12);
+  EXPECT_NEAR(c.two_sided.p, 4.0 / 35.0, 1e-12);
+  EXPECT_NE(baseline_table_text(cs).find("soil"), std::string::npos);
+  EXPECT_NE(baseline_table_html(cs).find("<td>d</td>"), std::string::npos);
+  EXPECT_EQ(to_json(c).at("mann_whitney").at("p_less").get<double>(), c.less.p);
+}
+
+TEST(BaselineComparison, BadFilesAndUnknownEnvironmentsAreInputErrors) {
+  EXPECT_THROW(baseline_set_from_json("{}", "x.json"), InputError);
+  EXPECT_THROW(baseline_set_from_json(R"({"environment":"soil","legs":[{"leg":"a","status":"ok"}]})", "x.json"),
+               InputError);
+  const BaselineSet gravel = baseline_set_from_json(R"({"environment":"gravel","legs":[]})", "g.json");
+  EXPECT_THROW(compare_with_baselines(data_with("soil", {1.0}), {gravel}), InputError);
+  // An environment without a baseline file is simply not compared.
+  EXPECT_TRUE(compare_with_baselines(data_with("soil", {1.0}), {}).empty());
+}
+
+}  // namespace
+}  // namespace tarsus::analysis
