@@ -5,6 +5,7 @@
 
 #include "cli_util.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -85,6 +86,99 @@ TEST(EvaluateCli, BadInputExitsTwoNamingFileAndFieldAndWritesNothing) {
   EXPECT_EQ(r.exit_code, 2) << r.out;
   r = run("evaluate '" + kGenome + "' --env soil --soil no-such-preset", true);
   EXPECT_EQ(r.exit_code, 2) << r.out;
+}
+
+
+// ---- legs given as meshes or voxels ----------------------------------------------------
+
+// An axis-aligned box as OBJ text (quads, outward), coordinates × scale.
+std::string box_obj(double x0, double x1, double y0, double y1, double z0, double z1, int offset = 0) {
+  std::string s;
+  const double v[8][3] = {{x0, y0, z0}, {x1, y0, z0}, {x1, y1, z0}, {x0, y1, z0},
+                          {x0, y0, z1}, {x1, y0, z1}, {x1, y1, z1}, {x0, y1, z1}};
+  for (const auto& p : v) s += "v " + std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + "\n";
+  const int f[6][4] = {{1, 4, 3, 2}, {5, 6, 7, 8}, {1, 2, 6, 5}, {4, 8, 7, 3}, {1, 5, 8, 4}, {2, 3, 7, 6}};
+  for (const auto& q : f)
+    s += "f " + std::to_string(q[0] + offset) + " " + std::to_string(q[1] + offset) + " " + std::to_string(q[2] + offset) +
+         " " + std::to_string(q[3] + offset) + "\n";
+  return s;
+}
+
+double fitness_of(const std::string& args) {
+  const Result r = run("evaluate " + args + " --env soil --json");
+  EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.out;
+  if (r.exit_code != 0) return 0.0;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("status"), "ok") << args << "\n" << r.out;
+  return j.at("fitness").is_number() ? j.at("fitness").get<double>() : 0.0;
+}
+
+TEST(EvaluateCli, ExportedStlGivesTheGenomesFitness) {
+  // The same leg as a genome, as the STL `tarsus shape` exports (with and without the
+  // print-only bracket) and as that STL plus the exported voxels. Tolerances (docs/baselines.md):
+  // mesh + voxels: same δ, same surface to float32 mm, the mass from the mesh instead of the
+  // voxels (the export restores the voxel volume): 0.1 %. Mesh alone: δ comes from voxelising
+  // the smoothed surface, a few voxels off the genome's (−2 of 506 here); f = τ̄(1 + δ/5), so
+  // 2 %. The bracket shell is dropped, so with it the fitness is the same as without.
+  const fs::path d = scratch("roundtrip");
+  const std::string stl = (d / "leg.stl").string(), vox = (d / "leg.json").string(),
+                    bracket = (d / "leg-bracket.stl").string();
+  ASSERT_EQ(run("shape '" + kGenome + "' --stl '" + stl + "' --voxels '" + vox + "'").exit_code, 0);
+  ASSERT_EQ(run("shape '" + kGenome + "' --stl '" + bracket + "' --bracket").exit_code, 0);
+  const double f_genome = fitness_of("'" + kGenome + "'");
+  const double f_mesh_vox = fitness_of("--mesh '" + stl + "' --voxels '" + vox + "'");
+  const double f_mesh = fitness_of("--mesh '" + stl + "'");
+  const double f_bracket = fitness_of("--mesh '" + bracket + "'");
+  const double f_vox = fitness_of("--voxels '" + vox + "'");
+  EXPECT_NEAR(f_mesh_vox, f_genome, 1e-3 * f_genome);
+  EXPECT_NEAR(f_mesh, f_genome, 0.02 * f_genome);
+  EXPECT_DOUBLE_EQ(f_bracket, f_mesh);
+  EXPECT_DOUBLE_EQ(f_vox, f_genome);  // voxels alone: the genome's own pipeline
+  const Result r = run("evaluate --mesh '" + bracket + "' --env soil", true);
+  EXPECT_NE(r.out.find("warning: " + bracket + ": dropped a shell"), std::string::npos) << r.out;
+}
+
+TEST(EvaluateCli, BadMeshesExitTwoWithOneLine) {
+  const fs::path d = scratch("badmesh");
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(d / name, std::ios::binary) << text;
+    return (d / name).string();
+  };
+  const std::string rod = std::string(TARSUS_SOURCE_DIR) + "/baselines/square_rod.stl";
+  std::string open_box = box_obj(30, 50, 0, 160, 30, 50);
+  open_box.erase(open_box.rfind("f "));  // drop the last face
+  std::string dup_face = box_obj(30, 50, 0, 160, 30, 50);
+  dup_face += dup_face.substr(dup_face.find("f "), dup_face.find('\n', dup_face.find("f ")) - dup_face.find("f ") + 1);
+  const struct {
+    std::string args, file, message;
+  } cases[] = {
+      {"", write("empty.stl", std::string(80, ' ') + std::string(4, '\0')), "no facets found"},
+      {"", write("open.obj", open_box), "not a closed, oriented 2-manifold: 4 boundary (open) edges"},
+      {"", write("dup.obj", dup_face), "edges on more than two triangles"},
+      {"", write("crossing.obj", box_obj(30, 50, 0, 160, 30, 50) + box_obj(20, 60, 60, 80, 35, 45, 8)),
+       "is self-intersecting"},
+      {"--unit m", rod, "looks like millimetres: use --unit mm"},
+      {"", write("metres.obj", box_obj(0.03, 0.05, 0, 0.16, 0.03, 0.05)), "looks like metres: use --unit m"},
+      {"", write("outside.obj", box_obj(70, 90, 0, 160, 30, 50)), "leaves the 80 × 160 × 80 mm grid"},
+      {"", write("short.obj", box_obj(30, 50, 0, 120, 30, 50)), "must span the grid length"},
+      {"", write("floating.obj", box_obj(30, 50, 10, 160, 30, 50)), "mounting face must lie on y = 0"},
+      {"", write("leg.ply", "ply\n"), "unknown mesh extension"},
+      {"--unit cm", rod, "--unit"},
+      {"'" + kGenome + "'", rod, "give exactly one leg"},
+      {"--voxels '" + write("v.json", R"({"dims":[8,8,8],"voxel_size_m":0.005,"occupied":[]})") + "'", rod,
+       "evaluation needs the study's 16×32×16 grid"},
+  };
+  for (const auto& c : cases) {
+    const Result r = run("evaluate --mesh '" + c.file + "' " + c.args + " --env soil", true);
+    EXPECT_EQ(r.exit_code, 2) << c.file << " " << c.args << "\n" << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;  // one line
+    EXPECT_NE(r.out.find(c.message), std::string::npos) << c.file << " " << c.args << "\n" << r.out;
+  }
+  // --align translates a centred mesh into the grid frame, with a warning.
+  const std::string centred = write("centred.obj", box_obj(-10, 10, -80, 80, -10, 10));
+  const Result r = run("evaluate --mesh '" + centred + "' --align --env soil --json", true);
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("--align: translated by (40, 80, 40) mm"), std::string::npos) << r.out;
 }
 
 }  // namespace
