@@ -183,3 +183,116 @@ TEST(ReebGraph, MidpointSubdivisionKeepsTheSurface) {
 }
 
 }  // namespace
+
+// Re-meshing and a small synthetic set (rods, forks, plates). Shapes are boxes of voxels
+// (a "box" is [i0, i1) × [j0, j1) × [k0, k1) in a 16×32×16 grid), meshed like a leg.
+namespace {
+
+struct Box {
+  int i0, i1, j0, j1, k0, k1;
+};
+
+// The union of boxes at `refine` voxels per unit (refine = 2: a 32×64×32 grid of 2.5 mm).
+VoxelGrid boxes(const std::vector<Box>& bs, int refine = 1) {
+  VoxelGrid g(16 * refine, 32 * refine, 16 * refine, 0.005 / refine);
+  for (const Box& b : bs)
+    for (int j = b.j0 * refine; j < b.j1 * refine; ++j)
+      for (int i = b.i0 * refine; i < b.i1 * refine; ++i)
+        for (int k = b.k0 * refine; k < b.k1 * refine; ++k) g.set(i, j, k, true);
+  return g;
+}
+
+std::vector<Box> rod_boxes(int len, int w) { return {{8 - w / 2, 8 - w / 2 + w, 0, len, 8 - w / 2, 8 - w / 2 + w}}; }
+// A stem down to y = split, a bridge, two prongs `gap` voxels apart down to y = len.
+std::vector<Box> fork_boxes(int split, int len, int gap) {
+  const int l0 = 8 - gap / 2 - 3, r0 = 8 + (gap + 1) / 2;
+  return {{6, 10, 0, split, 6, 10}, {l0, r0 + 3, split - 3, split, 6, 10}, {l0, l0 + 3, split, len, 6, 10},
+          {r0, r0 + 3, split, len, 6, 10}};
+}
+std::vector<Box> plate_boxes(int len, int width, int thick) {
+  return {{8 - width / 2, 8 - width / 2 + width, 0, len, 8 - thick / 2, 8 - thick / 2 + thick}};
+}
+
+struct Shape {
+  std::string name, cls;
+  std::vector<Box> b;
+};
+
+const std::vector<Shape>& synthetic_shapes() {
+  static const std::vector<Shape> shapes = {
+      {"rod 30x4", "rod", rod_boxes(30, 4)},           {"rod 26x4", "rod", rod_boxes(26, 4)},
+      {"rod 30x3", "rod", rod_boxes(30, 3)},           {"fork 14/30 gap 4", "fork", fork_boxes(14, 30, 4)},
+      {"fork 12/30 gap 6", "fork", fork_boxes(12, 30, 6)}, {"fork 16/28 gap 4", "fork", fork_boxes(16, 28, 4)},
+      {"plate 28x14x2", "plate", plate_boxes(28, 14, 2)}, {"plate 24x14x2", "plate", plate_boxes(24, 14, 2)},
+      {"plate 28x12x3", "plate", plate_boxes(28, 12, 3)}};
+  return shapes;
+}
+
+// Rods, forks and plates: every shape's most similar other shape is of its own class, and
+// every class is more similar within itself (mean over pairs) than to each other class.
+// Measured (R = 4, defaults): within rods 0.966, forks 0.950, plates 0.937; rod–plate 0.920,
+// rod–fork 0.79, fork–plate 0.76. Rods and plates are both one-branch shapes, so MRG tells
+// them apart only by how area is spread along μ: their margin is small (≥ 0.01 per shape).
+TEST(ReebGraph, SimilarSyntheticShapesScoreHigher) {
+  const auto& shapes = synthetic_shapes();
+  std::vector<ReebGraph> g;
+  for (const auto& s : shapes) g.push_back(build_reeb_graph(surface(boxes(s.b))));
+  const std::size_t n = g.size();
+  std::vector<std::vector<double>> sim(n, std::vector<double>(n));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) sim[i][j] = reeb_similarity(g[i], g[j]);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t best = i == 0 ? 1 : 0;
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i && sim[i][j] > sim[i][best]) best = j;
+    EXPECT_EQ(shapes[best].cls, shapes[i].cls) << shapes[i].name << " is closest to " << shapes[best].name;
+  }
+  const std::vector<std::string> classes = {"rod", "fork", "plate"};
+  auto mean_between = [&](const std::string& a, const std::string& b) {
+    double s = 0;
+    int k = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j)
+        if (i != j && shapes[i].cls == a && shapes[j].cls == b) s += sim[i][j], ++k;
+    return s / k;
+  };
+  for (const auto& a : classes)
+    for (const auto& b : classes)
+      if (a != b) {
+        EXPECT_GT(mean_between(a, a), mean_between(a, b) + 0.01) << a << " vs " << b;
+        std::printf("SIM %s-%s %.3f (within %s %.3f)\n", a.c_str(), b.c_str(), mean_between(a, b), a.c_str(),
+                    mean_between(a, a));
+      }
+  EXPECT_GT(mean_between("fork", "fork"), mean_between("fork", "rod") + 0.1);  // a branch is clear
+}
+
+// Re-meshing: the same shape meshed differently. Tolerances (measured minimum over the nine
+// shapes in brackets): twice the voxel resolution (32×64×32 of 2.5 mm, ~4× the faces)
+// SIM ≥ 0.90 [0.907]; the decimated surface split at edge midpoints (same surface, 4× the
+// faces) SIM ≥ 0.90 [0.946]; decimation to 5 % instead of 10 % of the faces (also changes
+// the shape slightly) SIM ≥ 0.85 [0.874]; the shape rotated 90° about the leg axis in the
+// grid (re-voxelised, re-meshed) SIM ≥ 0.93 [0.944]. Rigid motions and scaling of one mesh:
+// 1e-9 (above). Between classes SIM is 0.76–0.92, so re-meshing moves SIM less than a change
+// of class, except rod ↔ plate (0.920) which is within the re-meshing tolerance.
+TEST(ReebGraph, InvariantToRemeshingWithinTolerance) {
+  for (const auto& s : synthetic_shapes()) {
+    const TriangleMesh m = surface(boxes(s.b));
+    const ReebGraph g = build_reeb_graph(m);
+    tarsus::SurfaceOptions coarse;
+    coarse.keep_fraction = 0.05;
+    std::vector<Box> turned;
+    for (const Box& b : s.b) turned.push_back({b.k0, b.k1, b.j0, b.j1, 16 - b.i1, 16 - b.i0});
+    const double fine = reeb_similarity(g, build_reeb_graph(surface(boxes(s.b, 2))));
+    const double split = reeb_similarity(g, build_reeb_graph(subdivide_midpoint(m)));
+    const double decimated = reeb_similarity(g, build_reeb_graph(tarsus::build_surface(boxes(s.b), coarse).mesh));
+    const double rotated90 = reeb_similarity(g, build_reeb_graph(surface(boxes(turned))));
+    EXPECT_GE(fine, 0.90) << s.name;
+    EXPECT_GE(split, 0.90) << s.name;
+    EXPECT_GE(decimated, 0.85) << s.name;
+    EXPECT_GE(rotated90, 0.93) << s.name;
+    std::printf("%-18s SIM vs 2x resolution %.3f, midpoint split %.3f, 5 %% decimation %.3f, 90 deg %.3f\n",
+                s.name.c_str(), fine, split, decimated, rotated90);
+  }
+}
+
+}  // namespace

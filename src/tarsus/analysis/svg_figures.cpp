@@ -141,7 +141,9 @@ class Axes {
   double xlo_ = 0, xhi_ = 1, ylo_ = 0, yhi_ = 1;
 };
 
+// The figure is widened to fit its title (about 7.5 px per character at 13 px bold).
 std::string document(double w, double h, const std::string& title, const std::string& body) {
+  w = std::max(w, 7.5 * static_cast<double>(title.size()) + 24);
   std::ostringstream s;
   s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << px(w) << "\" height=\"" << px(h)
@@ -209,8 +211,8 @@ std::string fitness_best_svg(const Comparison& c) {
 
 std::string cross_svg(const CrossTable& t) {
   const std::size_t n = t.environments.size();
-  const double panel = std::max(170.0, 60.0 + 34.0 * static_cast<double>(n)), W = 20 + panel * static_cast<double>(n),
-               H = 330;
+  const double panel = std::max(170.0, 60.0 + 34.0 * static_cast<double>(n)),
+               W = std::max(400.0, 20 + panel * static_cast<double>(n)), H = 340;
   std::ostringstream s;
   std::vector<std::pair<std::string, std::string>> items;
   for (const auto& e : t.environments) items.emplace_back("evolved in " + e, env_colour(t.environments, e));
@@ -221,7 +223,7 @@ std::string cross_svg(const CrossTable& t) {
       const MeanSe& m = t.cells[i][j].stats;
       if (m.n > 0) extend(ylo, yhi, {m.mean, m.n > 1 ? m.mean + m.se : m.mean});
     }
-    Axes ax(20 + panel * static_cast<double>(j) + 56, 56, panel - 70, H - 110);
+    Axes ax(20 + panel * static_cast<double>(j) + 56, 56, panel - 70, H - 130);
     ax.set_x(0, static_cast<double>(n));
     ax.set_y(0, padded(ylo, yhi).second);
     ax.draw(s, "in " + t.environments[j], j == 0 ? "fitness, mean ± SE" : "", false, false);
@@ -247,9 +249,10 @@ std::string cross_svg(const CrossTable& t) {
           << kFont << "\" font-size=\"10\" fill=\"#000\">" << esc(note) << "</text>\n";
     }
   }
-  s << "<text x=\"20\" y=\"" << px(H - 10) << "\" font-family=\"" << kFont << "\" font-size=\"10\" fill=\"#555\">"
-    << "Outlined: legs evolved in that environment (the diagonal). * p &lt; 0.05 against it (Mann–Whitney U, "
-       "two-sided). rej.: legs rejected there.</text>\n";
+  s << "<text x=\"20\" y=\"" << px(H - 22) << "\" font-family=\"" << kFont << "\" font-size=\"10\" fill=\"#555\">"
+    << "Outlined: legs evolved in that environment (the diagonal).</text>\n<text x=\"20\" y=\"" << px(H - 9)
+    << "\" font-family=\"" << kFont << "\" font-size=\"10\" fill=\"#555\">"
+    << "* p &lt; 0.05 against it (Mann–Whitney U, two-sided); rej.: rejected there.</text>\n";
   return document(W, H, "Cross-evaluation: best legs in every environment", s.str());
 }
 
@@ -293,8 +296,11 @@ std::string heatmap_svg(const Matrix& v, const std::vector<std::string>& labels,
                         const std::string& title, const std::string& unit) {
   const std::size_t n = labels.size();
   const double cell = n <= 12 ? 34.0 : std::max(8.0, 420.0 / static_cast<double>(n));
-  const double left = 110, top = 40, W = left + cell * static_cast<double>(n) + 20,
-               H = top + cell * static_cast<double>(n) + 110;
+  std::size_t longest = 0;
+  for (const auto& l : labels) longest = std::max(longest, l.size());
+  // Column labels are rotated 60°: they reach about 0.5 · 6 px per character to the right.
+  const double left = 110, top = 40, W = left + cell * static_cast<double>(n) + 20 + 3.0 * static_cast<double>(longest),
+               H = top + cell * static_cast<double>(n) + 20 + 5.5 * static_cast<double>(longest);
   std::ostringstream s;
   s << "<g font-family=\"" << kFont << "\" font-size=\"10\">\n";
   for (std::size_t i = 0; i < n; ++i) {
