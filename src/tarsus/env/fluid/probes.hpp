@@ -122,11 +122,11 @@ struct PlateDragOptions {
   double speed_mps = 0.3;
   double side_m = 0.04;
   double thickness_m = 0.005;
-  double depth_m = 0.06;
-  double distance_m = 0.3;
-  double skip_distance_m = 0.12;
-  double water_depth_m = 0.12;
-  double tank_y_m = 0.16;
+  double depth_m = 0.045;
+  double distance_m = 0.15;
+  double skip_distance_m = 0.075;
+  double water_depth_m = 0.09;
+  double tank_y_m = 0.14;
   double settle_s = 0.2;
   double sample_dt_s = 0.01;
 };

@@ -54,10 +54,16 @@ std::vector<ValidationCase> fluid_validation_cases() {
   cases.push_back({"fluid/plate-drag", "env", false, [] {
     const FluidParams p = fluid_preset("water");
     const PlateDragResult r = plate_drag(p);
+    // The tank's blockage is corrected (Maskell 1963) before comparing with the free-stream
+    // reference; the raw value and the face pressures are in the note.
     return std::vector<ValidationResult>{make_relative_result(
-        "fluid/plate-drag/0.3mps", "drag_coefficient", r.drag_coefficient, 1.17, 0.25,
-        "square plate normal to flow, C_d ≈ 1.17 (REFERENCES.md, Water)",
-        "40 mm plate, Re = " + format_number(r.reynolds))};
+        "fluid/plate-drag/0.3mps", "drag_coefficient_free", r.drag_coefficient_free, 1.17,
+        0.25, "square plate normal to flow, C_d ≈ 1.17 (REFERENCES.md, Water)",
+        "40 mm plate, blockage " + format_number(r.blockage) + ", C_d in the tank " +
+            format_number(r.drag_coefficient) + ", Re(model ν) = " +
+            format_number(r.reynolds_model) + ", face p − ρgd: front " +
+            format_number(r.front_pressure_pa) + " Pa, rear " +
+            format_number(r.back_pressure_pa) + " Pa")};
   }});
   return cases;
 }

@@ -1,8 +1,9 @@
 #pragma once
 // Validation cases of the SPH water model (DESIGN §6), collected by `tarsus validate`:
-// hydrostatic gradient and buoyancy (Archimedes), dam-break front (Martin & Moyce 1952),
-// plate drag (C_d of a square plate). All cost tens of seconds to minutes of CPU: only the
-// dam break is `quick`.
+// resting-column pressure profile, hydrostatic gradient and buoyancy (Archimedes),
+// dam-break front (Martin & Moyce 1952), plate drag (C_d of a square plate). The resting
+// column and the dam break take seconds of processor time and are `quick`; the submerged
+// box and the plate drag take minutes.
 #include <vector>
 
 #include "tarsus/core/validation.hpp"
