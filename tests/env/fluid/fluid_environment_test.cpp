@@ -61,9 +61,12 @@ TEST(FluidEnvironment, StepsABodyAndReturnsAFiniteWrench) {
     if (i >= 100) mean += w.force_n / 50.0;
   }
   EXPECT_TRUE(w.force_n.allFinite());
-  // The box appears inside the relaxed tank at t = 0 (fluid where the box is), so 0.15 s
-  // is still a transient: only a loose bound here (measured mean F_z was −0.015 N against
-  // 0.078 N of Archimedes; the settled buoyancy check is the submerged-box probe).
+  // The fluid inside the box (and within d0 of its particles) was carved at the first step,
+  // so the tank starts without the violent expulsion; the water still has to settle around
+  // the box, so only a loose bound here (the settled buoyancy check is the submerged-box
+  // probe).
+  EXPECT_GT(env.carved(), 0u);
+  EXPECT_LT(env.solver().last_stats().max_speed_mps, 1.0);
   const double archimedes = 1000 * 9.81 * 0.02 * 0.02 * 0.02;  // lower half submerged
   EXPECT_LT(std::abs(mean.z()), 10.0 * archimedes);
   EXPECT_EQ(env.stats().control_steps, 150);

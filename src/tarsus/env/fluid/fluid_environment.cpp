@@ -17,12 +17,78 @@ FluidEnvironment::FluidEnvironment(FluidParams params, TankSpec tank, std::strin
   reset();
 }
 
+namespace {
+
+// Ray-parity inside test of a closed mesh: crossings of the ray from p along +z, with a
+// half-open rule on the barycentric coordinates so a ray through a shared edge counts once.
+bool inside_mesh(const TriangleMesh& m, const Vec3& p) {
+  int crossings = 0;
+  for (const auto& t : m.triangles) {
+    const Vec3& a = m.vertices[static_cast<std::size_t>(t[0])];
+    const Vec3& b = m.vertices[static_cast<std::size_t>(t[1])];
+    const Vec3& c = m.vertices[static_cast<std::size_t>(t[2])];
+    const double det = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+    if (det == 0.0) continue;
+    const double u = ((p.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (p.y() - a.y())) / det;
+    const double v = ((b.x() - a.x()) * (p.y() - a.y()) - (p.x() - a.x()) * (b.y() - a.y())) / det;
+    if (u < 0.0 || v < 0.0 || u + v >= 1.0) continue;
+    const double z = a.z() + u * (b.z() - a.z()) + v * (c.z() - a.z());
+    if (z > p.z()) ++crossings;
+  }
+  return (crossings & 1) != 0;
+}
+
+}  // namespace
+
 void FluidEnvironment::set_body(const TriangleMesh& mesh) {
-  solver_.set_body(sample_mesh_surface(mesh, params_.spacing_m,
-                                       params_.boundary_offset * params_.spacing_m));
+  mesh_ = mesh;
+  body_pts_ = sample_mesh_surface(mesh, params_.spacing_m,
+                                  params_.boundary_offset * params_.spacing_m);
+  solver_.set_body(body_pts_);
+  carve_pending_ = true;
+}
+
+void FluidEnvironment::carve(const Eigen::Isometry3d& pose) {
+  carve_pending_ = false;
+  carved_ = 0;
+  if (body_pts_.empty()) return;
+  const double d0 = params_.spacing_m, d2 = d0 * d0;
+  Vec3 lo = body_pts_[0], hi = body_pts_[0];
+  for (const Vec3& q : body_pts_) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  for (const Vec3& v : mesh_.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  lo -= Vec3::Constant(d0);
+  hi += Vec3::Constant(d0);
+  const Eigen::Isometry3d inv = pose.inverse();
+  std::vector<Vec3> kept;
+  kept.reserve(relaxed_.size());
+  for (const Vec3& x : relaxed_) {
+    const Vec3 q = inv * x;  // body frame
+    bool drop = false;
+    if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all()) {
+      for (const Vec3& b : body_pts_)
+        if ((b - q).squaredNorm() < d2) {
+          drop = true;
+          break;
+        }
+      if (!drop) drop = inside_mesh(mesh_, q);
+    }
+    if (drop)
+      ++carved_;
+    else
+      kept.push_back(x);
+  }
+  // Once per evaluation, before its first step: the arrays are resized here, not in step().
+  solver_.set_fluid(kept);
 }
 
 void FluidEnvironment::reset() {
+  if (!body_pts_.empty()) carve_pending_ = true;
   solver_.set_fluid(relaxed_);
   Vec3 j, l;
   solver_.take_body_impulse(j, l);
@@ -32,6 +98,7 @@ void FluidEnvironment::reset() {
 
 StepStatus FluidEnvironment::step(const BodyState& state, double dt_s, Wrench& wrench) {
   StepStatus status;
+  if (carve_pending_) carve(state.pose);
   solver_.set_body_motion(state.pose, state.linear_velocity_mps, state.angular_velocity_radps);
   const double dt_cfl = solver_.stable_dt();
   const int n = std::max(1, static_cast<int>(std::ceil(dt_s / dt_cfl - 1e-9)));

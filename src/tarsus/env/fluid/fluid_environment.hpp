@@ -3,6 +3,9 @@
 // as kinematic Akinci boundary particles sampled from its mesh surface. One control step
 // of dt is split into equal sub-steps no longer than the CFL step (dt itself when the CFL
 // allows); the wrench is the fluid's impulse on the leg over the control step divided by dt.
+// On the first step after reset() the fluid inside the leg at its starting pose, and any
+// closer than d0 to its boundary particles, is removed (carved): left in place it is expelled
+// at up to ~20 m/s, which cut the CFL step to ~0.1 ms and put a spurious impulse on the leg.
 #include <string>
 #include <vector>
 
@@ -36,6 +39,8 @@ class FluidEnvironment final : public Environment {
   const DfsphSolver& solver() const { return solver_; }
   const FluidEnvStats& stats() const { return stats_; }
   bool tank_from_cache() const { return from_cache_; }
+  // Fluid particles removed by the carve of the current evaluation.
+  std::size_t carved() const { return carved_; }
   const FluidParams& params() const { return params_; }
   const TankSpec& tank() const { return tank_; }
 
@@ -47,6 +52,11 @@ class FluidEnvironment final : public Environment {
   DfsphSolver solver_;
   FluidEnvStats stats_;
   bool from_cache_ = false;
+  TriangleMesh mesh_;           // body frame
+  std::vector<Vec3> body_pts_;  // boundary particles, body frame
+  bool carve_pending_ = false;
+  std::size_t carved_ = 0;
+  void carve(const Eigen::Isometry3d& pose);
 };
 
 }  // namespace tarsus::fluid
