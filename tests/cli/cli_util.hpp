@@ -14,9 +14,8 @@ struct Result {
   std::string out;  // stdout (stderr is appended when merge_stderr)
 };
 
-inline Result run(const std::string& args, bool merge_stderr = false) {
-  const std::string cmd =
-      std::string("'") + TARSUS_BINARY + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+// Any shell command line: its stdout and exit code.
+inline Result run_shell(const std::string& cmd) {
   Result r;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -26,6 +25,10 @@ inline Result run(const std::string& args, bool merge_stderr = false) {
   const int status = ::pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+inline Result run(const std::string& args, bool merge_stderr = false) {
+  return run_shell(std::string("'") + TARSUS_BINARY + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null"));
 }
 
 }  // namespace tarsus::cli_test

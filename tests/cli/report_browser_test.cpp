@@ -17,19 +17,6 @@ using namespace tarsus::cli_test;
 
 bool have(const char* cmd) { return std::system((std::string("command -v ") + cmd + " >/dev/null 2>&1").c_str()) == 0; }
 
-// Runs a shell command, returns (exit code, stdout).
-Result shell(const std::string& cmd) {
-  Result r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
 TEST(ReportBrowser, RendersFromDiskWithoutErrors) {
   const char* chromium_env = std::getenv("CHROMIUM");
   const bool chromium = (chromium_env != nullptr && fs::exists(chromium_env)) || fs::exists("/usr/bin/chromium");
@@ -44,7 +31,7 @@ TEST(ReportBrowser, RendersFromDiskWithoutErrors) {
   const Result rep = run("report '" + a.string() + "' '" + b.string() + "' -o '" + out.string() + "'");
   ASSERT_EQ(rep.exit_code, 0) << rep.out;
 
-  const Result r = shell("timeout 300 node '" + (fs::path(TARSUS_SOURCE_DIR) / "tests" / "report" / "browser_check.mjs").string() +
+  const Result r = run_shell("timeout 300 node '" + (fs::path(TARSUS_SOURCE_DIR) / "tests" / "report" / "browser_check.mjs").string() +
                          "' '" + out.string() + "' --screenshot '" + (d / "report.png").string() + "' 2>&1");
   const auto open = r.out.find('{');
   ASSERT_NE(open, std::string::npos) << r.out;
