@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs LIGGGHTS on shared/anchors/liggghts-gravel-bed.in and then tarsus' bed benchmark
-# (the same bed) on one core, and prints wall time per simulated second of both and the
-# ratio. Needs the Debian package liggghts (scripts/install-deps.sh --bench) and a built
+# (the same bed) on one core, one after the other, and prints the processor time (user +
+# system, the one-core cost on a shared machine) and the wall time per simulated second of
+# both, and the ratio of processor times. Needs the Debian package liggghts (scripts/install-deps.sh --bench) and a built
 # bench_gravel (cmake --build BUILD --target bench_gravel).
 # Usage: bench/liggghts_compare.sh [BUILD_DIR] [ANCHOR.in]
 set -euo pipefail
@@ -17,15 +18,18 @@ trap 'rm -rf "$work"' EXIT
 cp "$anchor" "$work/in.bed"
 cd "$work"
 t0=$(date +%s.%N)
-OMP_NUM_THREADS=1 "$exe" -in in.bed -log log.lammps > out.txt
+OMP_NUM_THREADS=1 /usr/bin/time -f '%U %S' -o lig_time.txt "$exe" -in in.bed -log log.lammps > out.txt
 t1=$(date +%s.%N)
 lig_wall=$(echo "$t1 - $t0" | bc -l)
+lig_cpu=$(awk '{print $1 + $2}' lig_time.txt)
 atoms=$(grep -Eo '[0-9]+ atoms' out.txt | tail -1 | grep -Eo '[0-9]+' || echo "?")
 OMP_NUM_THREADS=1 "$build/bench/bench_gravel" --benchmark_filter='BM_GravelBedAnchor/1' \
   --benchmark_format=json > ours.json
 our_wall=$(python3 -c 'import json;b=json.load(open("ours.json"))["benchmarks"][0];print(b["real_time"])')
 our_n=$(python3 -c 'import json;b=json.load(open("ours.json"))["benchmarks"][0];print(int(b["particles"]))')
+our_cpu=$(python3 -c 'import json;b=json.load(open("ours.json"))["benchmarks"][0];print(b["cpu_s"])')
 # LIGGGHTS simulates 50 001 steps of 2e-5 s = 1.00002 s; ours 1 s.
-printf 'LIGGGHTS : %s particles, %.1f s wall per simulated s\n' "$atoms" "$lig_wall"
-printf 'tarsus   : %s particles, %.1f s wall per simulated s\n' "$our_n" "$our_wall"
-printf 'ratio    : %.1fx less wall time (target >= 5x)\n' "$(echo "$lig_wall / $our_wall" | bc -l)"
+printf 'LIGGGHTS : %s particles, %.1f s processor, %.1f s wall per simulated s\n' "$atoms" "$lig_cpu" "$lig_wall"
+printf 'tarsus   : %s particles, %.1f s processor, %.1f s wall per simulated s\n' "$our_n" "$our_cpu" "$our_wall"
+printf 'ratio    : %.1fx less processor time (target >= 5x); wall ratio %.1fx\n' \
+  "$(echo "$lig_cpu / $our_cpu" | bc -l)" "$(echo "$lig_wall / $our_wall" | bc -l)"

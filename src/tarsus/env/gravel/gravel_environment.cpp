@@ -26,7 +26,7 @@ GravelEnvironment::GravelEnvironment(const GravelEnvironmentOptions& opts) : opt
   // Always start from the serialised state, so a fresh bed, a cached one and reset()
   // give bit-identical runs.
   reset();
-  dt_c_ = bed_time_step_s(*world_, opts_.bed);
+  dt_c_ = opts_.contact_dt_s > 0.0 ? opts_.contact_dt_s : bed_time_step_s(*world_, opts_.bed);
 }
 
 void GravelEnvironment::set_body(const TriangleMesh& mesh) {

@@ -22,6 +22,7 @@ struct GravelEnvironmentOptions {
   // the step halved). The loaded bed is woken and settled once with them; the contact step
   // then follows this material.
   std::optional<GravelParams> contact_material;
+  double contact_dt_s = 0.0;  // > 0: contact step of the run (not of the bed's settling)
 };
 
 class GravelEnvironment : public Environment {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "tarsus/env/gravel/probes.hpp"
 #include "tarsus/env/probes.hpp"
@@ -123,37 +124,35 @@ std::vector<ValidationResult> drag_cases() {
   return out;
 }
 
-// Mean drag of a 40 mm plate at 25 mm in the small bed of gravel-8mm, run with the contact
-// parameters of m (the same packing, re-settled with them).
-double small_bed_drag_n(const GravelParams& m) {
+// Mean drag of a 40 mm plate at 25 mm in the small bed of gravel-8mm; contact: another
+// material for the run (the same packing, re-settled with it); dt_s > 0: contact step.
+double small_bed_drag_n(const std::optional<GravelParams>& contact, double dt_s) {
   GravelEnvironmentOptions eo;
   eo.bed = small_bed(gravel_preset("gravel-8mm"));
-  eo.contact_material = m;
+  eo.contact_material = contact;
+  eo.contact_dt_s = dt_s;
   GravelEnvironment env(eo);
   return probes::plate_drag(env, drag_options(0.025, 0.04, 0.06)).mean_drag_n;
 }
 
 std::vector<ValidationResult> sensitivity_cases() {
   const GravelParams base = gravel_preset("gravel-8mm");
-  GravelParams half_dt = base;
-  {
-    DemWorld w(dem_material(base), DemBox{}, DemSettings{});
-    w.add_particle(Vec3(0.0, 0.0, 0.01), 0.5 * base.diameter_m);
-    half_dt.time_step_s = 0.5 * w.default_time_step_s();
-  }
+  GravelEnvironmentOptions eo;
+  eo.bed = small_bed(base);
+  const double dt = GravelEnvironment(eo).contact_dt_s();
   GravelParams half_e = base;
   half_e.youngs_modulus_pa = 0.5 * base.youngs_modulus_pa;
-  const double f0 = small_bed_drag_n(base);
-  const double f_dt = small_bed_drag_n(half_dt);
-  const double f_e = small_bed_drag_n(half_e);
+  const double f0 = small_bed_drag_n(std::nullopt, 0.0);
+  const double f_dt = small_bed_drag_n(std::nullopt, 0.5 * dt);
+  const double f_e = small_bed_drag_n(half_e, 0.0);
   const char* src = "REFERENCES.md (Gravel): results must not change materially when E or dt "
                     "is changed by 2×";
   char buf[160];
   ValidationResult a = make_relative_result("gravel/sensitivity/half-dt", "drag_n", f_dt, f0,
                                             0.10, src);
   std::snprintf(buf, sizeof buf,
-                "40 mm plate at 25 mm, bed 0.16×0.10×0.05 m; dt %.3g s instead of %.3g s",
-                half_dt.time_step_s, 2.0 * half_dt.time_step_s);
+                "40 mm plate at 25 mm, bed 0.16×0.10×0.05 m; the same bed run at dt %.3g s "
+                "instead of %.3g s", 0.5 * dt, dt);
   a.note = buf;
   ValidationResult b = make_relative_result("gravel/sensitivity/half-E", "drag_n", f_e, f0,
                                             0.10, src);
