@@ -15,24 +15,32 @@ namespace {
 
 using namespace tarsus::cli_test;
 
-bool have(const char* cmd) { return std::system((std::string("command -v ") + cmd + " >/dev/null 2>&1").c_str()) == 0; }
+bool have(const char* cmd) {
+  return std::system((std::string("command -v ") + cmd + " >/dev/null 2>&1").c_str()) == 0;
+}
 
 TEST(ReportBrowser, RendersFromDiskWithoutErrors) {
   const char* chromium_env = std::getenv("CHROMIUM");
-  const bool chromium = (chromium_env != nullptr && fs::exists(chromium_env)) || fs::exists("/usr/bin/chromium");
-  if (!have("node") || !chromium) GTEST_SKIP() << "node or chromium missing (scripts/install-deps.sh --test)";
+  const bool chromium =
+      (chromium_env != nullptr && fs::exists(chromium_env)) || fs::exists("/usr/bin/chromium");
+  if (!have("node") || !chromium)
+    GTEST_SKIP() << "node or chromium missing (scripts/install-deps.sh --test)";
   const fs::path web = fs::path(TARSUS_SOURCE_DIR) / "web";
   ASSERT_TRUE(fs::exists(web / "node_modules" / "playwright-core"))
-      << "web/node_modules/playwright-core missing: run `npm ci --prefix web` (scripts/install-deps.sh)";
+      << "web/node_modules/playwright-core missing: run `npm ci --prefix web` "
+         "(scripts/install-deps.sh)";
 
   const fs::path d = scratch("report_browser");
   const fs::path a = small_run(d, "a", 5), b = small_run(d, "b", 6);
   const fs::path out = d / "report";
-  const Result rep = run("report '" + a.string() + "' '" + b.string() + "' -o '" + out.string() + "'");
+  const Result rep =
+      run("report '" + a.string() + "' '" + b.string() + "' -o '" + out.string() + "'");
   ASSERT_EQ(rep.exit_code, 0) << rep.out;
 
-  const Result r = run_shell("timeout 300 node '" + (fs::path(TARSUS_SOURCE_DIR) / "tests" / "report" / "browser_check.mjs").string() +
-                         "' '" + out.string() + "' --screenshot '" + (d / "report.png").string() + "' 2>&1");
+  const Result r =
+      run_shell("timeout 300 node '" +
+                (fs::path(TARSUS_SOURCE_DIR) / "tests" / "report" / "browser_check.mjs").string() +
+                "' '" + out.string() + "' --screenshot '" + (d / "report.png").string() + "' 2>&1");
   const auto open = r.out.find('{');
   ASSERT_NE(open, std::string::npos) << r.out;
   const auto j = nlohmann::json::parse(r.out.substr(open), nullptr, false);
