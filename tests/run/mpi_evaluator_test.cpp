@@ -1,7 +1,7 @@
 // The MPI evaluator under a real mpirun (3 ranks, oversubscribed: rank 0 runs the GA, two
-// workers evaluate): `tarsus evolve --mpi` and `tarsus experiment --mpi` store exactly what
-// the threaded runs store, and a SIGKILLed mpirun job resumed with --resume ends with
-// the results of an uninterrupted run. Skipped when built without MPI.
+// workers evaluate; evolve also on 2 ranks): `tarsus evolve --mpi` and `tarsus experiment
+// --mpi` store exactly what the threaded runs store, and a SIGKILLed mpirun job resumed
+// with --resume ends with the results of an uninterrupted run. Skipped without MPI.
 #include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -67,9 +67,9 @@ std::vector<std::string> tarsus(std::vector<std::string> args) {
 }
 
 // The job as a cluster runs it: mpirun, 3 ranks, on however few cores there are.
-std::vector<std::string> mpirun(std::vector<std::string> args) {
-  std::vector<std::string> cmd = {kMpiexec, "--allow-run-as-root", "--oversubscribe", "-np", "3",
-                                  TARSUS_BINARY};
+std::vector<std::string> mpirun(std::vector<std::string> args, int ranks = 3) {
+  std::vector<std::string> cmd = {kMpiexec, "--allow-run-as-root", "--oversubscribe", "-np",
+                                  std::to_string(ranks), TARSUS_BINARY};
   cmd.insert(cmd.end(), args.begin(), args.end());
   cmd.push_back("--mpi");
   return cmd;
@@ -144,7 +144,7 @@ class Mpi : public ::testing::Test {
   }
 };
 
-TEST_F(Mpi, EvolveOnThreeRanksEqualsThreaded) {
+TEST_F(Mpi, EvolveOnTwoAndThreeRanksEqualsThreaded) {
   const fs::path base = fresh_dir("evolve");
   const std::vector<std::string> common = {"evolve", "--env", "shape-target", "--generations", "6",
                                            "--population", "10", "--seed", "31"};
@@ -155,10 +155,14 @@ TEST_F(Mpi, EvolveOnThreeRanksEqualsThreaded) {
   };
   ASSERT_EQ(run_logged(tarsus(args("threaded", "2")), base / "threaded.log"), 0)
       << read_file(base / "threaded.log");
-  ASSERT_EQ(run_logged(mpirun(args("mpi", "1")), base / "mpi.log"), 0) << read_file(base / "mpi.log");
-  const std::string a = dump(base / "threaded"), b = dump(base / "mpi");
+  const std::string a = dump(base / "threaded");
   EXPECT_GT(a.size(), 10000u);
-  EXPECT_EQ(a, b);
+  for (const int ranks : {2, 3}) {
+    const std::string name = "mpi" + std::to_string(ranks);
+    ASSERT_EQ(run_logged(mpirun(args(name.c_str(), "1"), ranks), base / (name + ".log")), 0)
+        << read_file(base / (name + ".log"));
+    EXPECT_EQ(dump(base / name), a) << ranks << " ranks";
+  }
 }
 
 TEST_F(Mpi, ExperimentOnThreeRanksEqualsThreaded) {
