@@ -169,7 +169,8 @@ TEST(CliFea, BadFlagsExitTwo) {
   expect_input_error(ok, "--load", "--load 1,2");
   expect_input_error(ok, "--load", "--load 1,a,3");
   expect_input_error(ok, "exactly one load", "");
-  expect_input_error(ok, "--env", "--env soil");
+  expect_input_error(ok, "unknown environment", "--env mud");
+  expect_input_error(ok, "only with --env", "--load 1,0,0 --preset clay");
   expect_input_error(ok, "--solver", "--load 1,0,0 --solver lu");
   EXPECT_EQ(run("fea --load 1,0,0").exit_code, 2);  // no input
 }
