@@ -44,10 +44,10 @@ struct LoadCase {
   std::vector<PointForce> point_forces;
 };
 
-// TODO(env): the hook each environment model fills, stored with its preset and regenerated
-// by a command that runs strides of random legs through the environment (e.g. the 99th
-// percentile of contact pressure over those strides). No numbers live here: until the
-// environment models exist, `tarsus fea --env E` reports that the preset has no FEA loads.
+// The loads of one environment preset, measured by the environment model: `tarsus
+// fea-loads` (sim/fea_loads.hpp) runs strides of random legs and stores a high percentile
+// of the per-stride peaks × a safety factor in configs/<env>/<preset>.fea-loads.toml
+// (fea/loads_file.hpp). No numbers live here.
 struct EnvironmentLoads {
   std::string environment;            // "soil", "gravel", "fluid", ...
   double contact_pressure_pa = 0.0;   // high percentile of contact pressure on the leg
