@@ -147,7 +147,8 @@ DfsphSolver::DfsphSolver(const FluidParams& params, const Vec3& domain_lo, const
 void DfsphSolver::set_fluid(const std::vector<Vec3>& pos) {
   const std::size_t n = pos.size();
   for (auto* v : {&px_, &py_, &pz_, &vx_, &vy_, &vz_, &rho_, &factor_, &adv_, &kappa_,
-                  &kappa_sum_, &ax_, &ay_, &az_, &jfx_, &jfy_, &jfz_, &jtx_, &jty_, &jtz_})
+                  &kappa_sum_, &kappa_density_, &ax_, &ay_, &az_, &jfx_, &jfy_, &jfz_, &jtx_,
+                  &jty_, &jtz_})
     v->assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     px_[i] = pos[i].x();
@@ -547,6 +548,14 @@ void DfsphSolver::non_pressure_forces(double dt) {
 
 void DfsphSolver::pressure_solve(double dt) {
   const std::size_t n = px_.size();
+  // Warm start (Bender & Koschier 2017, §4.4): half of the last step's accumulated κ
+  // (p/ρ0, independent of Δt) is applied first; the iterations then only correct the rest.
+  for (std::size_t i = 0; i < n; ++i) {
+    kappa_[i] = 0.5 * kappa_density_[i];
+    kappa_density_[i] = kappa_[i];
+    kappa_sum_[i] += kappa_[i];
+  }
+  apply_kappa(dt);
   density_advection(dt);
   const int max_it = static_cast<int>(params_.max_iterations);
   int it = 0;
@@ -561,6 +570,7 @@ void DfsphSolver::pressure_solve(double dt) {
     for (std::size_t i = 0; i < n; ++i) {
       kappa_[i] = adv_[i] * factor_[i] * inv_dt2;
       kappa_sum_[i] += kappa_[i];
+      kappa_density_[i] += kappa_[i];
     }
     apply_kappa(dt);
     density_advection(dt);

@@ -158,6 +158,7 @@ class DfsphSolver {
   // Fluid (n), SoA.
   std::vector<double> px_, py_, pz_, vx_, vy_, vz_;
   std::vector<double> rho_, factor_, adv_, kappa_, kappa_sum_, ax_, ay_, az_;
+  std::vector<double> kappa_density_;  // (n) density solver's κ of the last step (warm start)
   // Per-particle impulse on the body in this step (n): force and moment parts.
   std::vector<double> jfx_, jfy_, jfz_, jtx_, jty_, jtz_;
   std::vector<std::uint8_t> touches_body_;
