@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "tarsus/core/rng.hpp"
 #include "tarsus/fea/validation.hpp"
+#include "tarsus/genome/genome.hpp"
+#include "tarsus/shape/voxelize.hpp"
 
 namespace tarsus::fea {
 namespace {
@@ -99,6 +102,33 @@ TEST(Screen, EmptyGridIsRejected) {
   const ScreenResult r = screen_leg(VoxelGrid(), pla(), pull(1.0));
   EXPECT_FALSE(r.survives);
   EXPECT_EQ(r.rounds, 0);
+}
+
+// The screen's default PCG tolerance (relative residual 1e-6, chosen for speed) gives the
+// same verdicts, failed elements and peak stress (within 1e-4) as a near-exact solve
+// (1e-10) on random legs of the benchmark's kind, under a side load that fails some of them.
+TEST(Screen, DefaultToleranceMatchesTightSolveOnRandomLegs) {
+  LoadCase lc;
+  lc.bottom_force_n = Vec3(0.0, 100.0, 300.0);
+  ScreenOptions tight;
+  tight.solver.relative_tolerance = 1e-10;
+  int legs = 0, failed_some = 0;
+  for (std::uint64_t seed = 1; legs < 6 && seed < 500; ++seed) {
+    Rng rng(seed);
+    const VoxelizeResult v = voxelize(random_genome(rng));
+    const int n = v.grid.count();
+    if (!v.top_connected_to_bottom || n < 400 || n > 2500) continue;
+    ++legs;
+    const ScreenResult a = screen_leg(v.grid, pla(), lc);
+    const ScreenResult b = screen_leg(v.grid, pla(), lc, tight);
+    EXPECT_EQ(a.survives, b.survives) << "seed " << seed;
+    EXPECT_EQ(a.failed_elements, b.failed_elements) << "seed " << seed;
+    EXPECT_NEAR(a.max_von_mises_pa, b.max_von_mises_pa, 1e-4 * b.max_von_mises_pa)
+        << "seed " << seed;
+    if (b.failed_elements > 0) ++failed_some;
+  }
+  EXPECT_EQ(legs, 6);
+  EXPECT_GT(failed_some, 0) << "no leg failed: the comparison must cover the failure loop";
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ SolverMethod solver_method_from_string(const std::string& name, const std::strin
 
 struct SolverOptions {
   SolverMethod method = SolverMethod::matrix_free_two_level;
-  double relative_tolerance = 1e-8;  // ‖f − K u‖ / ‖f‖ at convergence (PCG)
+  double relative_tolerance = 1e-6;  // ‖f − K u‖ / ‖f‖ at convergence (PCG)
   int max_iterations = 20000;
 };
 
