@@ -92,10 +92,7 @@ void run_baseline(const BaselineOptions& o) {
   if (o.env.empty()) throw InputError("--env", "", "required (soil, gravel, fluid as built)");
   // Everything read and checked before the first evaluation.
   EvaluationConfig config;
-  if (!o.robot.empty()) config.robot = load_leg_model(o.robot);
-  if (!o.gait.empty()) config.gait = load_gait(o.gait);
-  check_gait_against_model(config.gait, config.robot,
-                           o.robot.empty() ? std::string("--robot (defaults)") : o.robot);
+  load_robot_and_gait(o.robot, o.gait, config.robot, config.gait);
   EnvironmentOptions env_options;
   env_options.material = o.soil;
   env_options.material_source = "--soil";

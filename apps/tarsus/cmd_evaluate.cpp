@@ -137,10 +137,7 @@ void run_evaluate(const EvaluateOptions& opt) {
     leg = read_leg_input(opt, config);
     for (const std::string& w : leg.warnings) std::fprintf(stderr, "warning: %s: %s\n", opt.mesh.c_str(), w.c_str());
   }
-  if (!opt.robot.empty()) config.robot = load_leg_model(opt.robot);
-  if (!opt.gait.empty()) config.gait = load_gait(opt.gait);
-  check_gait_against_model(config.gait, config.robot,
-                           opt.robot.empty() ? std::string("--robot (defaults)") : opt.robot);
+  load_robot_and_gait(opt.robot, opt.gait, config.robot, config.gait);
   EnvironmentOptions env_options;
   env_options.material = opt.soil;
   env_options.material_source = "--soil";

@@ -52,10 +52,7 @@ void run_fea_loads(const FeaLoadsCliOptions& o) {
   opts.percentile = o.percentile;
   opts.safety_factor = o.safety_factor;
   EvaluationConfig config;
-  if (!o.robot.empty()) config.robot = load_leg_model(o.robot);
-  if (!o.gait.empty()) config.gait = load_gait(o.gait);
-  check_gait_against_model(config.gait, config.robot,
-                           o.robot.empty() ? std::string("--robot (defaults)") : o.robot);
+  load_robot_and_gait(o.robot, o.gait, config.robot, config.gait);
   EnvironmentOptions env_options;
   env_options.material = o.preset;
   env_options.material_source = "--preset";

@@ -74,5 +74,21 @@ TEST(RobotConfig, GaitValidationAndLimits) {
   EXPECT_THROW(check_gait_against_model(Gait{}, narrow, "g.toml"), InputError);
 }
 
+TEST(RobotConfig, LoadRobotAndGaitKeepsDefaultsAndNamesTheRobotSource) {
+  LegModel m = default_leg_model();
+  Gait g;
+  g.period_s = 0.05;  // too fast for the default servos
+  try {
+    load_robot_and_gait("", "", m, g);
+    FAIL() << "a gait beyond the speed limit passed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "--robot (defaults)");
+  }
+  Gait ok;
+  EXPECT_NO_THROW(load_robot_and_gait("", "", m, ok));
+  EXPECT_DOUBLE_EQ(ok.period_s, Gait{}.period_s);
+  EXPECT_THROW(load_robot_and_gait("/nonexistent/robot.toml", "", m, ok), InputError);
+}
+
 }  // namespace
 }  // namespace tarsus

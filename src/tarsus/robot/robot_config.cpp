@@ -317,4 +317,12 @@ void check_gait_against_model(const Gait& gait, const LegModel& model, const std
   }
 }
 
+void load_robot_and_gait(const std::string& robot_path, const std::string& gait_path,
+                         LegModel& model, Gait& gait) {
+  if (!robot_path.empty()) model = load_leg_model(robot_path);
+  if (!gait_path.empty()) gait = load_gait(gait_path);
+  check_gait_against_model(gait, model, robot_path.empty() ? std::string("--robot (defaults)")
+                                                           : robot_path);
+}
+
 }  // namespace tarsus

@@ -24,4 +24,10 @@ Gait load_gait(const std::string& path);
 // InputError(source, field, ...) otherwise.
 void check_gait_against_model(const Gait& gait, const LegModel& model, const std::string& source);
 
+// The --robot / --gait flags of a command: each file read when its path is non-empty (else
+// model and gait keep their values), then the gait checked against the model, naming the
+// robot file or "--robot (defaults)".
+void load_robot_and_gait(const std::string& robot_path, const std::string& gait_path,
+                         LegModel& model, Gait& gait);
+
 }  // namespace tarsus
