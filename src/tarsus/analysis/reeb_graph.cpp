@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "tarsus/core/error.hpp"
+#include "tarsus/shape/union_find.hpp"
 
 namespace tarsus::analysis {
 
@@ -91,20 +92,6 @@ double fraction_below(double s0, double s1, double s2, double c) {
   if (c <= s1) return (c - s0) * (c - s0) / ((s1 - s0) * (s2 - s0));
   return 1.0 - (s2 - c) * (s2 - c) / ((s2 - s1) * (s2 - s0));
 }
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 // A triangle's part inside one finest interval.
 struct Piece {

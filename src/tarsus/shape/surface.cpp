@@ -1,6 +1,7 @@
 #include "tarsus/shape/surface.hpp"
 
 #include "tarsus/shape/decimate.hpp"
+#include "tarsus/shape/union_find.hpp"
 
 #include <algorithm>
 #include <array>
@@ -25,16 +26,6 @@ struct Polygon {
 struct PolySurface {
   std::vector<Vec3> vertices;
   std::vector<Polygon> polygons;
-};
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) { parent[find(a)] = find(b); }
 };
 
 // Builds the cuberille surface. Quad corners start as separate slots (face·4 + corner);
