@@ -1,32 +1,15 @@
 // `tarsus validate`: runs the built binary (TARSUS_BINARY) on a filtered, quick subset.
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_util.hpp"
+
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string("'") + TARSUS_BINARY + "' " + args + " 2>/dev/null";
-  Result r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using tarsus::cli_test::Result;
+using tarsus::cli_test::run;
 
 TEST(ValidateCli, SoilPlateCasesPassAsJson) {
   const Result r = run("validate --quick --json --filter soil/plate-sinkage/dry-sand");
