@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "process_util.hpp"
 #include "store_dump.hpp"
 
 namespace tarsus::run {
@@ -34,25 +35,9 @@ const char* const kMpiexec = "";
 
 // argv[0] is the program; stdout and stderr go to `log`.
 pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  return pid;
+  return tarsus::test::spawn(args, log.string());
 }
-
-int wait_exit(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-}
+using tarsus::test::wait_exit;
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p);

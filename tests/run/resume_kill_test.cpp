@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "process_util.hpp"
 #include "store_dump.hpp"
 
 namespace tarsus::run {
@@ -18,27 +19,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// `tarsus ARGS`, its output discarded.
 pid_t spawn(const std::vector<std::string>& args) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(TARSUS_BINARY));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const int devnull = ::open("/dev/null", 1);
-    ::dup2(devnull, 1);
-    ::dup2(devnull, 2);
-    ::execv(TARSUS_BINARY, argv.data());
-    ::_exit(127);
-  }
-  return pid;
+  std::vector<std::string> argv{TARSUS_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return tarsus::test::spawn(argv);
 }
-
-int wait_exit(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-}
+using tarsus::test::wait_exit;
 
 std::vector<std::string> evolve_args(const fs::path& out, const char* threads) {
   return {"evolve", "--env", "shape-target", "--generations", "30", "--seed", "77",
