@@ -156,6 +156,7 @@ void DfsphSolver::set_fluid(const std::vector<Vec3>& pos) {
     pz_[i] = pos[i].z();
   }
   touches_body_.assign(n, 0);
+  for (auto* v : {&sx_, &sy_, &sz__}) v->assign(n, 0.0);
   nf_count_.assign(n, 0);
   nb_count_.assign(n, 0);
   nf_idx_.assign(n * kMaxFluidNeighbours, 0);
@@ -186,7 +187,8 @@ void DfsphSolver::set_body(const std::vector<Vec3>& local) {
     body_vol_ = akinci_volumes(body_local_, kernel_.h, params_.spacing_m);
   }
   const std::size_t n = n_static_ + body_local_.size();
-  for (auto* v : {&bx_, &by_, &bz_, &bvx_, &bvy_, &bvz_, &bvol_}) v->assign(n, 0.0);
+  for (auto* v : {&bx_, &by_, &bz_, &bvx_, &bvy_, &bvz_, &bvol_, &sbx_, &sby_, &sbz_})
+    v->assign(n, 0.0);
   for (std::size_t i = 0; i < n_static_; ++i) {
     bx_[i] = static_x_[i];
     by_[i] = static_y_[i];
@@ -272,10 +274,29 @@ void DfsphSolver::pose_body() {
   boundary_grid_.build(bx_.data(), by_.data(), bz_.data(), n_boundary_active_);
 }
 
+// Neighbour lists and density in one sweep. The grids' points are gathered in cell order
+// (sx_/sbx_ …), so the three cells i−1, i, i+1 of a row are one contiguous range: 9 ranges
+// per particle instead of 27 cells, read sequentially. Within a cell points keep index order,
+// so the lists (and every sum over them) are in the same order as a cell-by-cell scan.
 void DfsphSolver::find_neighbours() {
   const std::size_t n = px_.size();
   fluid_grid_.build(px_.data(), py_.data(), pz_.data(), n);
+  const std::vector<std::int32_t>& fs = fluid_grid_.sorted();
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::size_t q = sz(fs[s]);
+    sx_[s] = px_[q];
+    sy_[s] = py_[q];
+    sz__[s] = pz_[q];
+  }
+  const std::vector<std::int32_t>& bs = boundary_grid_.sorted();
+  for (std::size_t s = 0; s < n_boundary_active_; ++s) {
+    const std::size_t q = sz(bs[s]);
+    sbx_[s] = bx_[q];
+    sby_[s] = by_[q];
+    sbz_[s] = bz_[q];
+  }
   const double h2 = kernel_.h * kernel_.h;
+  const double w0 = kernel_.W0();
   const CellGrid& fg = fluid_grid_;
   const CellGrid& bg = boundary_grid_;
   int truncated = 0;
@@ -285,97 +306,80 @@ void DfsphSolver::find_neighbours() {
     const double xi = px_[i], yi = py_[i], zi = pz_[i];
     int ci, cj, ck;
     fg.cell_coords(xi, yi, zi, ci, cj, ck);
+    const int i_lo = std::max(0, ci - 1), i_hi = std::min(fg.nx() - 1, ci + 1);
     const std::size_t fbase = i * kMaxFluidNeighbours, bbase = i * kMaxBoundaryNeighbours;
     int nf = 0, nb = 0;
     bool over = false;
-    for (int k = std::max(0, ck - 1); k <= std::min(fg.nz() - 1, ck + 1); ++k)
-      for (int j = std::max(0, cj - 1); j <= std::min(fg.ny() - 1, cj + 1); ++j)
-        for (int i2 = std::max(0, ci - 1); i2 <= std::min(fg.nx() - 1, ci + 1); ++i2) {
-          const int c = fg.index(i2, j, k);
-          for (std::int32_t s = fg.cell_start(c); s < fg.cell_start(c + 1); ++s) {
-            const std::int32_t q = fg.sorted()[sz(s)];
-            if (sz(q) == i) continue;
-            const double dx = xi - px_[sz(q)], dy = yi - py_[sz(q)], dz = zi - pz_[sz(q)];
-            const double r2 = dx * dx + dy * dy + dz * dz;
-            if (r2 >= h2) continue;
-            if (nf == kMaxFluidNeighbours) {
-              over = true;
-              continue;
-            }
-            const double g = kernel_.grad_factor(std::sqrt(r2));
-            nf_idx_[fbase + sz(nf)] = q;
-            nf_gx_[fbase + sz(nf)] = static_cast<float>(g * dx);
-            nf_gy_[fbase + sz(nf)] = static_cast<float>(g * dy);
-            nf_gz_[fbase + sz(nf)] = static_cast<float>(g * dz);
-            ++nf;
-          }
-          // Same cell layout for the boundary grid.
-          for (std::int32_t s = bg.cell_start(c); s < bg.cell_start(c + 1); ++s) {
-            const std::int32_t q = bg.sorted()[sz(s)];
-            const double dx = xi - bx_[sz(q)], dy = yi - by_[sz(q)], dz = zi - bz_[sz(q)];
-            const double r2 = dx * dx + dy * dy + dz * dz;
-            if (r2 >= h2) continue;
-            if (nb == kMaxBoundaryNeighbours) {
-              over = true;
-              continue;
-            }
-            const double g = kernel_.grad_factor(std::sqrt(r2));
-            nb_idx_[bbase + sz(nb)] = q;
-            nb_gx_[bbase + sz(nb)] = static_cast<float>(g * dx);
-            nb_gy_[bbase + sz(nb)] = static_cast<float>(g * dy);
-            nb_gz_[bbase + sz(nb)] = static_cast<float>(g * dz);
-            ++nb;
-          }
-        }
-    nf_count_[i] = nf;
-    nb_count_[i] = nb;
-    truncated += over ? 1 : 0;
-  }
-  stats_.truncated_neighbours = truncated;
-  // Which particles see the body (its impulse is gathered only there).
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint8_t t = 0;
-    const std::size_t bbase = i * kMaxBoundaryNeighbours;
-    for (int k = 0; k < nb_count_[i]; ++k)
-      if (sz(nb_idx_[bbase + sz(k)]) >= n_static_) t = 1;
-    touches_body_[i] = t;
-  }
-}
-
-void DfsphSolver::compute_density_factor() {
-  const std::size_t n = px_.size();
-  const double h2 = kernel_.h * kernel_.h;
-  const double w0 = kernel_.W0();
-#pragma omp parallel for schedule(static)
-  for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
-    const std::size_t i = sz(ii);
-    const std::size_t fbase = i * kMaxFluidNeighbours, bbase = i * kMaxBoundaryNeighbours;
+    // Density ρ_i/ρ0 and the sums of the DFSPH factor over the fluid neighbours.
     double d = v0_ * w0;
     double gx = 0, gy = 0, gz = 0, s2 = 0;
-    for (int k = 0; k < nf_count_[i]; ++k) {
-      const std::size_t q = sz(nf_idx_[fbase + sz(k)]);
-      const double dx = px_[i] - px_[q], dy = py_[i] - py_[q], dz = pz_[i] - pz_[q];
-      d += v0_ * kernel_.W(std::sqrt(std::min(h2, dx * dx + dy * dy + dz * dz)));
-      const double ax = v0_ * nf_gx_[fbase + sz(k)], ay = v0_ * nf_gy_[fbase + sz(k)],
-                   az = v0_ * nf_gz_[fbase + sz(k)];
-      gx += ax;
-      gy += ay;
-      gz += az;
-      s2 += ax * ax + ay * ay + az * az;
-    }
-    for (int k = 0; k < nb_count_[i]; ++k) {
+    for (int k = std::max(0, ck - 1); k <= std::min(fg.nz() - 1, ck + 1); ++k)
+      for (int j = std::max(0, cj - 1); j <= std::min(fg.ny() - 1, cj + 1); ++j) {
+        const int c0 = fg.index(i_lo, j, k), c1 = fg.index(i_hi, j, k) + 1;
+        for (std::int32_t s = fg.cell_start(c0); s < fg.cell_start(c1); ++s) {
+          const double dx = xi - sx_[sz(s)], dy = yi - sy_[sz(s)], dz = zi - sz__[sz(s)];
+          const double r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 >= h2) continue;
+          const std::int32_t q = fs[sz(s)];
+          if (sz(q) == i) continue;
+          if (nf == kMaxFluidNeighbours) {
+            over = true;
+            continue;
+          }
+          const double r = std::sqrt(r2);
+          const double g = kernel_.grad_factor(r);
+          const float fx = static_cast<float>(g * dx), fy = static_cast<float>(g * dy),
+                      fz = static_cast<float>(g * dz);
+          nf_idx_[fbase + sz(nf)] = q;
+          nf_gx_[fbase + sz(nf)] = fx;
+          nf_gy_[fbase + sz(nf)] = fy;
+          nf_gz_[fbase + sz(nf)] = fz;
+          ++nf;
+          d += v0_ * kernel_.W(r);
+          const double ax = v0_ * fx, ay = v0_ * fy, az = v0_ * fz;
+          gx += ax;
+          gy += ay;
+          gz += az;
+          s2 += ax * ax + ay * ay + az * az;
+        }
+        const int b0 = bg.index(i_lo, j, k), b1 = bg.index(i_hi, j, k) + 1;
+        for (std::int32_t s = bg.cell_start(b0); s < bg.cell_start(b1); ++s) {
+          const double dx = xi - sbx_[sz(s)], dy = yi - sby_[sz(s)], dz = zi - sbz_[sz(s)];
+          const double r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 >= h2) continue;
+          if (nb == kMaxBoundaryNeighbours) {
+            over = true;
+            continue;
+          }
+          const double g = kernel_.grad_factor(std::sqrt(r2));
+          nb_idx_[bbase + sz(nb)] = bs[sz(s)];
+          nb_gx_[bbase + sz(nb)] = static_cast<float>(g * dx);
+          nb_gy_[bbase + sz(nb)] = static_cast<float>(g * dy);
+          nb_gz_[bbase + sz(nb)] = static_cast<float>(g * dz);
+          ++nb;
+        }
+      }
+    // Boundary part of the density and factor (after the fluid part, as Σ_j then Σ_b).
+    std::uint8_t touches = 0;
+    for (int k = 0; k < nb; ++k) {
       const std::size_t q = sz(nb_idx_[bbase + sz(k)]);
-      const double dx = px_[i] - bx_[q], dy = py_[i] - by_[q], dz = pz_[i] - bz_[q];
+      const double dx = xi - bx_[q], dy = yi - by_[q], dz = zi - bz_[q];
       d += bvol_[q] * kernel_.W(std::sqrt(std::min(h2, dx * dx + dy * dy + dz * dz)));
       gx += bvol_[q] * nb_gx_[bbase + sz(k)];
       gy += bvol_[q] * nb_gy_[bbase + sz(k)];
       gz += bvol_[q] * nb_gz_[bbase + sz(k)];
+      if (q >= n_static_) touches = 1;  // sees the body: its impulse is gathered here
     }
     rho_[i] = d;
     // α_i = 1 / (|Σ V∇W|² + Σ |V0∇W_ij|²)  (Bender & Koschier 2017, eq. 11 with volumes)
     const double denom = gx * gx + gy * gy + gz * gz + s2;
     factor_[i] = denom > 1e-9 ? 1.0 / denom : 0.0;
+    touches_body_[i] = touches;
+    nf_count_[i] = nf;
+    nb_count_[i] = nb;
+    truncated += over ? 1 : 0;
   }
+  stats_.truncated_neighbours = truncated;
 }
 
 // adv_i = Σ_j V0 (v_i − v_j)·∇W_ij + Σ_b V_b (v_i − v_b)·∇W_ib   (= −(Dρ/Dt)/ρ0·(−1))
@@ -638,12 +642,9 @@ void DfsphSolver::step(double dt) {
   pose_body();
   times_.boundary_s += seconds_since(t);
   t = Clock::now();
-  find_neighbours();
-  times_.neighbours_s += seconds_since(t);
-  t = Clock::now();
-  compute_density_factor();
+  find_neighbours();  // and the density with the DFSPH factor
   std::fill(kappa_sum_.begin(), kappa_sum_.end(), 0.0);
-  times_.density_s += seconds_since(t);
+  times_.neighbours_s += seconds_since(t);
   t = Clock::now();
   divergence_solve(dt);
   times_.divergence_s += seconds_since(t);

@@ -5,8 +5,9 @@
 // One step (STYLE 3) is the recipe
 //   boundary      body particles posed (kinematic), culled to the domain
 //   neighbours    cell lists (counting sort, cell = support H), per-particle lists with
-//                 cached kernel gradients (fluid–fluid and fluid–boundary)
-//   density       ρ_i/ρ0 = Σ_j V0 W_ij + Σ_b V_b W_ib, DFSPH factor α_i (eq. 8 with volumes)
+//                 cached kernel gradients (fluid–fluid and fluid–boundary), and in the
+//                 same sweep the density ρ_i/ρ0 = Σ_j V0 W_ij + Σ_b V_b W_ib and the
+//                 DFSPH factor α_i (eq. 8 with volumes)
 //   divergence    divergence-free solver: Dρ/Dt → 0 (Alg. 2)
 //   forces        gravity + laminar viscosity (Morris/Monaghan form, 2(d+2)ν Σ …)
 //   pressure      constant-density solver: ρ* → ρ0 (Alg. 3)
@@ -139,7 +140,6 @@ class DfsphSolver {
  private:
   void pose_body();
   void find_neighbours();
-  void compute_density_factor();
   void divergence_solve(double dt);
   void non_pressure_forces(double dt);
   void pressure_solve(double dt);
@@ -162,6 +162,7 @@ class DfsphSolver {
   // Per-particle impulse on the body in this step (n): force and moment parts.
   std::vector<double> jfx_, jfy_, jfz_, jtx_, jty_, jtz_;
   std::vector<std::uint8_t> touches_body_;
+  std::vector<double> sx_, sy_, sz__;  // (n) positions in the fluid grid's cell order
   // Neighbour lists (n × cap) with cached ∇W (float).
   std::vector<std::int32_t> nf_count_, nb_count_;
   std::vector<std::int32_t> nf_idx_, nb_idx_;
@@ -170,6 +171,7 @@ class DfsphSolver {
   // Boundary: static walls first, then active body particles.
   std::size_t n_static_ = 0;
   std::vector<double> bx_, by_, bz_, bvx_, bvy_, bvz_, bvol_;
+  std::vector<double> sbx_, sby_, sbz_;  // active boundary positions in its grid's cell order
   std::vector<double> static_x_, static_y_, static_z_, static_vol_;
   std::vector<Vec3> body_local_;
   std::vector<double> body_vol_;
