@@ -49,8 +49,7 @@ void fluid_counters(benchmark::State& state, const fluid::FluidEnvironment& env)
   state.counters["density_it"] = static_cast<double>(s.density_iterations) / fs;
   state.counters["divergence_it"] = static_cast<double>(s.divergence_iterations) / fs;
   const double tot = t.total() > 0 ? t.total() : 1.0;
-  state.counters["share_neighbours"] = t.neighbours_s / tot;
-  state.counters["share_density"] = t.density_s / tot;
+  state.counters["share_neighbours"] = t.neighbours_s / tot;  // with the density (fused)
   state.counters["share_divergence"] = t.divergence_s / tot;
   state.counters["share_forces"] = t.forces_s / tot;
   state.counters["share_pressure"] = t.pressure_s / tot;
@@ -153,8 +152,12 @@ void BM_FluidLegSegment(benchmark::State& state) {
   fluid_counters(state, as_fluid(*env));
 }
 // Mid-stride (foot at its deepest, moving fastest), the foot's entry, a short one (callgrind).
-BENCHMARK(BM_FluidLegSegment)->Args({1400, 100})->Args({450, 100})->Args({1400, 12})
-    ->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_FluidLegSegment)
+    ->Args({1400, 100})
+    ->Args({450, 100})
+    ->Args({1400, 12})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 void BM_FluidLegStride(benchmark::State& state) {
   const Leg leg = leg_from_fixture("good_seed1.json");
