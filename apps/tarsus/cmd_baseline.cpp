@@ -1,11 +1,14 @@
 // tarsus baseline --env E [--soil PRESET] [--robot F.toml] [--gait F.toml] [--dir DIR]
 //                 [--out F.json] [--no-fea] [--json]
 // tarsus baseline --write-stl DIR
+// tarsus baseline [--dir DIR] --write-svg DIR
 // Evaluates the stock tibiae (shape/stock_legs.hpp; baselines/ holds them as STL) in one
 // environment exactly as `tarsus evaluate --mesh baselines/<leg>.stl` does, and prints
 // each leg's fitness, τ̄, the environment's part and δ. --dir evaluates every .stl/.obj
 // file of a folder instead (millimetres). --out writes the JSON (the input of `tarsus
-// compare --baseline`). --write-stl regenerates the stock STL files.
+// compare --baseline`), --svg a bar chart of the fitness (τ̄ and the δ penalty τ̄·δ/5 stacked).
+// --write-stl regenerates the stock STL files; --write-svg draws each leg (front and side
+// views, shape/mesh_svg.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +27,7 @@
 #include "tarsus/robot/robot_config.hpp"
 #include "tarsus/shape/leg_mesh.hpp"
 #include "tarsus/shape/mesh_io.hpp"
+#include "tarsus/shape/mesh_svg.hpp"
 #include "tarsus/shape/mesh_voxelize.hpp"
 #include "tarsus/shape/stock_legs.hpp"
 #include "tarsus/sim/evaluate.hpp"
@@ -37,7 +41,7 @@ namespace fs = std::filesystem;
 
 struct BaselineOptions {
   std::string env;
-  std::string soil, robot, gait, dir, out, write_stl;
+  std::string soil, robot, gait, dir, out, write_stl, svg, write_svg;
   bool no_fea = false;
   bool json = false;
 };
@@ -74,6 +78,67 @@ std::vector<Leg> read_legs(const BaselineOptions& o, const EvaluationConfig& con
   return legs;
 }
 
+// Horizontal bars, one per leg in file order: τ̄ (dark) and τ̄·δ/5 (light) stacked, so the
+// bar's length is the fitness f = τ̄(1 + δ/5); the best leg's label in bold.
+std::string fitness_chart_svg(const nlohmann::json& rows, const std::string& title, const std::string& best) {
+  const double left = 150, right = 70, top = 40, bar = 22, pitch = 32, width = 620;
+  double f_max = 0.0;
+  for (const auto& j : rows)
+    if (j["status"] == "ok") f_max = std::max(f_max, j["fitness"].get<double>());
+  if (!(f_max > 0.0)) f_max = 1.0;
+  // Axis to a round number: 1, 2 or 5 × 10^k ticks, about five of them.
+  const double raw = f_max / 5.0, mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double tick = raw <= mag ? mag : raw <= 2 * mag ? 2 * mag : raw <= 5 * mag ? 5 * mag : 10 * mag;
+  const double axis_max = tick * std::ceil(f_max / tick - 1e-9);
+  const double plot = width - left - right;
+  const double height = top + pitch * static_cast<double>(rows.size()) + 50;
+  auto x_of = [&](double f) { return left + plot * f / axis_max; };
+  auto n = [](double v, const char* f = "%.1f") {
+    char b[32];
+    std::snprintf(b, sizeof b, f, v);
+    return std::string(b);
+  };
+  auto esc = [](const std::string& t) {
+    std::string o;
+    for (char c : t) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+    return o;
+  };
+  std::ostringstream s;
+  s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" "
+    << "width=\"" << n(width) << "\" height=\"" << n(height) << "\" viewBox=\"0 0 " << n(width) << " " << n(height)
+    << "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">\n<title>" << esc(title) << "</title>\n"
+    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"" << n(width / 2) << "\" y=\"20\" "
+    << "text-anchor=\"middle\" font-size=\"14\">" << esc(title) << "</text>\n";
+  const double y_axis = top + pitch * static_cast<double>(rows.size());
+  for (double t = 0.0; t <= axis_max + 1e-9 * axis_max; t += tick) {
+    s << "<line x1=\"" << n(x_of(t)) << "\" y1=\"" << n(top - 4) << "\" x2=\"" << n(x_of(t)) << "\" y2=\"" << n(y_axis)
+      << "\" stroke=\"#ddd\"/>\n<text x=\"" << n(x_of(t)) << "\" y=\"" << n(y_axis + 16) << "\" text-anchor=\"middle\">"
+      << n(t, "%g") << "</text>\n";
+  }
+  s << "<text x=\"" << n(left + plot / 2) << "\" y=\"" << n(y_axis + 34)
+    << "\" text-anchor=\"middle\">fitness f = τ̄ (1 + δ/5), lower is better; dark: τ̄ (N·m), light: τ̄·δ/5</text>\n";
+  double y = top;
+  for (const auto& j : rows) {
+    const std::string leg = j["leg"].get<std::string>();
+    s << "<text x=\"" << n(left - 8) << "\" y=\"" << n(y + bar * 0.7) << "\" text-anchor=\"end\""
+      << (leg == best ? " font-weight=\"bold\"" : "") << ">" << esc(leg) << "</text>\n";
+    if (j["status"] == "ok") {
+      const double tau = j["torque_mean_nm"].get<double>(), f = j["fitness"].get<double>();
+      s << "<rect x=\"" << n(left) << "\" y=\"" << n(y) << "\" width=\"" << n(x_of(tau) - left) << "\" height=\"" << n(bar)
+        << "\" fill=\"#3b6ea5\"/>\n<rect x=\"" << n(x_of(tau)) << "\" y=\"" << n(y) << "\" width=\"" << n(x_of(f) - x_of(tau))
+        << "\" height=\"" << n(bar) << "\" fill=\"#9fc0e0\"/>\n<text x=\"" << n(x_of(f) + 5) << "\" y=\"" << n(y + bar * 0.7)
+        << "\">" << n(f, "%.3f") << "</text>\n";
+    } else {
+      s << "<text x=\"" << n(left + 5) << "\" y=\"" << n(y + bar * 0.7) << "\" fill=\"#a33\">rejected: "
+        << esc(j["reject_kind"].get<std::string>()) << "</text>\n";
+    }
+    y += pitch;
+  }
+  s << "<line x1=\"" << n(left) << "\" y1=\"" << n(top - 4) << "\" x2=\"" << n(left) << "\" y2=\"" << n(y_axis)
+    << "\" stroke=\"#444\"/>\n</svg>\n";
+  return s.str();
+}
+
 void run_baseline(const BaselineOptions& o) {
   if (!o.write_stl.empty()) {
     if (!o.env.empty() || !o.dir.empty() || !o.out.empty())
@@ -89,6 +154,26 @@ void run_baseline(const BaselineOptions& o) {
     print(s.str());
     return;
   }
+  if (!o.write_svg.empty()) {
+    if (!o.env.empty() || !o.out.empty() || !o.svg.empty())
+      throw InputError("--write-svg", "", "is used alone or with --dir (it draws the legs and evaluates nothing)");
+    if (!fs::is_directory(o.write_svg)) throw InputError("--write-svg", "", "'" + o.write_svg + "' is not a folder");
+    const std::vector<Leg> legs = read_legs(o, EvaluationConfig{});
+    std::vector<std::pair<fs::path, std::string>> files;
+    for (const Leg& leg : legs) {
+      MeshSvgOptions so;
+      so.title = leg.name;
+      so.description = leg.description;
+      files.emplace_back(fs::path(o.write_svg) / (leg.name + ".svg"), mesh_svg(leg.mesh.mesh, so));
+    }
+    std::ostringstream s;
+    for (const auto& [p, text] : files) {
+      write_file_atomic(p.string(), text);
+      s << "wrote " << p.string() << "\n";
+    }
+    print(s.str());
+    return;
+  }
   if (o.env.empty()) throw InputError("--env", "", "required (soil, gravel, fluid as built)");
   // Everything read and checked before the first evaluation.
   EvaluationConfig config;
@@ -98,9 +183,10 @@ void run_baseline(const BaselineOptions& o) {
   env_options.material_source = "--soil";
   std::unique_ptr<Environment> env = make_environment(o.env, env_options);
   if (!o.no_fea) config.fea_loads = load_stored_fea_loads(o.env, o.soil).loads;  // as evaluate
-  if (!o.out.empty()) {
-    const fs::path parent = fs::absolute(fs::path(o.out)).parent_path();
-    if (!fs::is_directory(parent)) throw InputError("--out", "path", "folder '" + parent.string() + "' does not exist");
+  for (const auto& [flag, file] : {std::pair<const char*, std::string>{"--out", o.out}, {"--svg", o.svg}}) {
+    if (file.empty()) continue;
+    const fs::path parent = fs::absolute(fs::path(file)).parent_path();
+    if (!fs::is_directory(parent)) throw InputError(flag, "path", "folder '" + parent.string() + "' does not exist");
   }
   const std::vector<Leg> legs = read_legs(o, config);
 
@@ -143,6 +229,10 @@ void run_baseline(const BaselineOptions& o) {
                         {"best", best.empty() ? nlohmann::json() : nlohmann::json(best)},
                         {"best_fitness", number_or_null(best_fitness)}};
   if (!o.out.empty()) write_file_atomic(o.out, out.dump(2) + "\n");
+  if (!o.svg.empty()) {
+    const std::string title = "Stock legs in " + o.env + (o.soil.empty() ? "" : " (" + o.soil + ")");
+    write_file_atomic(o.svg, fitness_chart_svg(rows, title, best));
+  }
   if (o.json) {
     print(out.dump(2) + "\n");
     return;
@@ -165,6 +255,7 @@ void run_baseline(const BaselineOptions& o) {
   }
   s << "best         " << (best.empty() ? std::string("none (all rejected)") : best) << "\n";
   if (!o.out.empty()) s << "wrote        " << o.out << "\n";
+  if (!o.svg.empty()) s << "wrote        " << o.svg << "\n";
   print(s.str());
 }
 
@@ -181,6 +272,9 @@ void setup_baseline(CLI::App& app) {
   sub->add_option("--out", o->out, "Also write the JSON to F.json (input of `tarsus compare --baseline`)")
       ->type_name("F.json");
   sub->add_option("--write-stl", o->write_stl, "Write the stock legs as STL (mm) into DIR and stop")
+      ->type_name("DIR");
+  sub->add_option("--svg", o->svg, "Also write a bar chart of the fitness (SVG) to F.svg")->type_name("F.svg");
+  sub->add_option("--write-svg", o->write_svg, "Draw each leg (front and side views, SVG) into DIR and stop")
       ->type_name("DIR");
   sub->add_flag("--no-fea", o->no_fea, "Skip the FEA screen (default: the environment's stored loads)");
   sub->add_flag("--json", o->json, "Print a JSON object");

@@ -1,10 +1,12 @@
 // `tarsus baseline`: every stock leg evaluated in soil; the STL files regenerate exactly;
+// the legs drawn and the fitness charted as SVG;
 // bad input exits 2 with one line.
 #include <gtest/gtest.h>
 
 #include "cli_util.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -64,12 +66,36 @@ TEST(BaselineCli, WriteStlReproducesTheCommittedFiles) {
         << leg;
 }
 
+TEST(BaselineCli, DrawsTheLegsAndTheFitnessChart) {
+  const fs::path d = scratch("svg");
+  const Result r = run("baseline --write-svg '" + d.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  for (const char* leg : {"cylinder_round_foot", "square_rod", "paddle_foot", "forked_foot"}) {
+    const std::string svg = slurp(d / (std::string(leg) + ".svg"));
+    EXPECT_NE(svg.find("<title>" + std::string(leg) + "</title>"), std::string::npos) << leg;
+    EXPECT_NE(svg.find("<polygon"), std::string::npos) << leg;
+  }
+  // The chart: one stacked pair of bars per leg, labelled with its fitness.
+  const Result e = run("baseline --env soil --no-fea --json --svg '" + (d / "soil.svg").string() + "'");
+  ASSERT_EQ(e.exit_code, 0) << e.out;
+  const std::string chart = slurp(d / "soil.svg");
+  EXPECT_NE(chart.find("<title>Stock legs in soil</title>"), std::string::npos);
+  for (const auto& leg : nlohmann::json::parse(e.out).at("legs")) {
+    char label[32];
+    std::snprintf(label, sizeof label, ">%.3f<", leg.at("fitness").get<double>());
+    EXPECT_NE(chart.find(label), std::string::npos) << label;
+  }
+  // --write-svg evaluates nothing, so it refuses --env.
+  EXPECT_EQ(run("baseline --write-svg '" + d.string() + "' --env soil").exit_code, 2);
+}
+
 TEST(BaselineCli, BadInputExitsTwoWithOneLine) {
   const fs::path d = scratch("bad");
   std::ofstream(d / "broken.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   for (const std::string& args :
        {std::string("--env nowhere"), std::string(""), "--env soil --dir '" + d.string() + "'",
-        "--env soil --dir '" + (d / "missing").string() + "'", "--write-stl '" + d.string() + "' --env soil"}) {
+        "--env soil --dir '" + (d / "missing").string() + "'", "--write-stl '" + d.string() + "' --env soil",
+        "--env soil --svg '" + (d / "no" / "chart.svg").string() + "'"}) {
     const Result r = run("baseline " + args, true);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
