@@ -72,8 +72,8 @@ double floor_restitution(double e, double v_in, double dt_scale) {
 TEST(DemWorld, FloorReboundGivesRestitution) {
   for (double e : {0.3, 0.6}) {
     for (double v : {0.1, 1.0}) {
-      // Within 3 % at half the default step, 7 % at the default step (t_c/12: the contact
-      // is resolved in ~12 steps; the error is first order in dt).
+      // Within 3 % at half the default step, 7 % at the default step (t_c/24; the error
+      // is first order in dt: contact entry and exit inside a step).
       EXPECT_NEAR(floor_restitution(e, v, 0.5), e, 0.03 * e) << "e " << e << " v " << v;
       EXPECT_NEAR(floor_restitution(e, v, 1.0), e, 0.07 * e) << "e " << e << " v " << v;
     }
@@ -162,7 +162,10 @@ TEST(DemWorld, SettledHeapFallsAsleepAndStateRoundTrips) {
   DemWorld w = make_heap(120, 0.3, 0.6, 5, true);
   const double dt = w.default_time_step_s();
   for (int k = 0; k < int(1.0 / dt) && w.awake_count() > 0; ++k) w.step(dt);
-  EXPECT_EQ(w.awake_count(), 0u);
+  // All but a few sleep within 1 s; those few rock in their pockets without slipping at
+  // |ω|·r near the 4 mm/s threshold (the EPSD2 spring has no damper, docs/gravel.md Open;
+  // the unstable velocity extrapolation used before damped them numerically).
+  EXPECT_LE(w.awake_count(), 5u);
   std::stringstream ss;
   w.write_state(ss);
   DemWorld v(w.material(), w.box(), w.settings());
@@ -185,6 +188,56 @@ TEST(DemWorld, AddingAGrainKeepsContactHistory) {
     for (std::size_t i = 0; i < 100; ++i) pos[run].push_back(w.position(i));
   }
   for (std::size_t i = 0; i < 100; ++i) EXPECT_EQ(pos[0][i], pos[1][i]) << "grain " << i;
+}
+
+// Regression, issue #5 (drag grew without bound as the step shrank): a sphere on the floor
+// under a heavy load (gravity ×1000: F_n ≈ 6.9 N, as in the force chains ahead of a dragged
+// plate), tilted so that the tangential load is 0.3·F_n < μ·F_n (μ 0.6, μ_r 0.5), must
+// stick: its creep is the elastic tangential deflection (~0.19 mm), whatever the step.
+// With the contact velocity extrapolated to the end of the step (v + ½dt·a) the damped
+// tangential/rotational mode was unstable and the sphere slid 18 mm in 0.1 s at t_c/12.
+double loaded_sphere_creep_m(double steps_per_contact_time) {
+  DemMaterial m;
+  m.friction = m.wall_friction = 0.6;
+  m.rolling_friction = 0.5;
+  DemSettings s;
+  const double th = std::atan(0.3), g = 9.81e3;
+  s.gravity_mps2 = Vec3(g * std::sin(th), 0.0, -g * std::cos(th));
+  DemWorld w(m, DemBox{-1.0, 1.0, -0.05, 0.05, 0.0, 0.1}, s);
+  const double r = 0.004;
+  w.add_particle(Vec3(0, 0, r), r);
+  const double dt = w.contact_time_s() / steps_per_contact_time;
+  for (long k = 0, n = std::lround(0.1 / dt); k < n; ++k) w.step(dt);
+  return w.position(0).x();
+}
+
+TEST(DemWorld, FrictionHoldsALoadedSphereAtAnyStep) {
+  const double x12 = loaded_sphere_creep_m(12), x24 = loaded_sphere_creep_m(24),
+               x48 = loaded_sphere_creep_m(48);
+  EXPECT_GT(x48, 1e-4);
+  EXPECT_LT(x48, 3e-4);
+  EXPECT_NEAR(x12, x48, 0.05 * x48);
+  EXPECT_NEAR(x24, x48, 0.05 * x48);
+}
+
+// The Verlet skin only decides which non-touching pairs are listed; with the contact
+// history carried over correctly when the list is rebuilt, runs with 9 or 200 rebuilds
+// agree bit for bit (checked while looking for the issue #5 defect).
+TEST(DemWorld, ContactHistorySurvivesListRebuilds) {
+  std::uint64_t h[3];
+  long builds[3];
+  const double skins[3] = {0.0002, 0.0016, 0.004};
+  for (int k = 0; k < 3; ++k) {
+    DemWorld w = make_heap(120, 0.3, 0.6, 5, true);
+    w.settings().skin_m = skins[k];
+    const double dt = w.default_time_step_s();
+    for (int s = 0; s < int(0.3 / dt); ++s) w.step(dt);
+    h[k] = w.state_hash();
+    builds[k] = w.timers().list_builds;
+  }
+  EXPECT_GT(builds[0], 5 * builds[2]);
+  EXPECT_EQ(h[0], h[1]);
+  EXPECT_EQ(h[0], h[2]);
 }
 
 }  // namespace

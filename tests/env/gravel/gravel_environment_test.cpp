@@ -121,6 +121,31 @@ std::vector<Wrench> push_block(Environment& env, int steps) {
   return out;
 }
 
+// Regression, issue #5 (plate drag grew without bound as the contact step shrank): a
+// settled bed, woken and loaded to 100× its weight (ramped over 50 ms: the stress ahead of
+// a dragged plate), must stay at rest at the default step. With the contact velocities
+// extrapolated to the end of the step (v + ½dt·a) the damped rotation of loaded grains was
+// unstable: the same bed boiled at 10 m/s at t_c/12 and 0.1 m/s at t_c/24.
+TEST(GravelBed, LoadedBedStaysAtRestAtDefaultStep) {
+  BedSpec spec;
+  spec.container_x_m = 0.08;
+  spec.container_y_m = 0.05;
+  spec.depth_m = 0.03;
+  DemWorld w = load_or_prepare_bed(spec, temp_dir("loaded"), nullptr);
+  ASSERT_GT(w.size(), 150u);
+  w.settings().sleep = false;
+  w.wake_all();
+  const double dt = w.default_time_step_s();
+  const int n_ramp = int(0.05 / dt), n_hold = int(0.05 / dt);
+  for (int k = 0; k < n_ramp + n_hold; ++k) {
+    const double f = std::min(1.0, double(k) / n_ramp);
+    w.settings().gravity_mps2 = Vec3(0.0, 0.0, -9.81 * (1.0 + 99.0 * f));
+    w.step(dt);
+  }
+  EXPECT_LT(w.max_speed_mps(), 2e-3);
+  EXPECT_TRUE(w.finite());
+}
+
 TEST(GravelEnvironment, BlockFeelsTheBedAndResetRestores) {
   const fs::path dir = shared_dir();
   GravelEnvironment env(small_env_options(dir));

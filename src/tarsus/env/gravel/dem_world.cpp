@@ -393,8 +393,7 @@ void DemWorld::pair_forces(double dt) {
     const double delta = rs - d;
     const double reff = r_[i] * r_[j] / rs;
     const double meff = 1.0 / (inv_m_[i] + inv_m_[j]);
-    // Velocities predicted to the end of the step (v + ½dt·a with last step's a): the
-    // kick–drift velocity lags by dt/2, which under-damps (e too high by ~7 % at t_c/12).
+    // Contact velocities: the half-step velocities (see predict_velocities).
     const double vi[3] = {pvx_[i], pvy_[i], pvz_[i]}, vj[3] = {pvx_[j], pvy_[j], pvz_[j]};
     const double wi[3] = {pwx_[i], pwy_[i], pwz_[i]}, wj[3] = {pwx_[j], pwy_[j], pwz_[j]};
     const double wsum[3] = {r_[i] * wi[0] + r_[j] * wj[0], r_[i] * wi[1] + r_[j] * wj[1],
@@ -432,7 +431,7 @@ void DemWorld::wall_forces(double dt) {
         !wall_touch_[i])
       continue;  // the common case: far from every wall, history already clear
     wall_touch_[i] = 0;
-    const double vi[3] = {pvx_[i], pvy_[i], pvz_[i]};  // predicted, as in pair_forces
+    const double vi[3] = {pvx_[i], pvy_[i], pvz_[i]};  // as in pair_forces
     const double wi[3] = {pwx_[i], pwy_[i], pwz_[i]};
     static constexpr double normals[kWalls][3] = {
         {0, 0, 1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
@@ -594,7 +593,7 @@ void DemWorld::compute_forces(double dt) {
   pair_forces(dt);
   timers_.pairs_s += since(t0);
   t0 = Clock::now();
-  wall_forces(dt);  // walls and body into ex_ (they read last step's f for prediction)
+  wall_forces(dt);  // walls and body into ex_
   body_forces(dt);
   gather();         // f, t = ex_ + pairs
   timers_.walls_body_s += since(t0);
@@ -603,19 +602,24 @@ void DemWorld::compute_forces(double dt) {
 
 // ---- integration --------------------------------------------------------------------
 
-void DemWorld::predict_velocities(double dt) {
+// The contact kernels use the half-step velocity of velocity Verlet (after the first kick),
+// as LIGGGHTS nve/sphere does. It is NOT extrapolated to the end of the step with last
+// step's acceleration (v + ½dt·a, as before 2026-12-12): that explicit extrapolation of the
+// damping force made the heavily damped tangential/rotational mode of a loaded contact
+// (rotational inertia 0.4·m·r²) unstable: at t_c/12 a sphere held by friction under 7 N
+// slid away and a bed at rest under its own weight boiled at 14 mm/s (docs/gravel.md, Time
+// step). The restitution of a bounce hardly changes (−7.2 % instead of −6.1 % at t_c/12).
+void DemWorld::predict_velocities(double /*dt*/) {
   const int na = int(awake_list_.size());
-  const double h = 0.5 * dt;
-  const Vec3 g = set_.gravity_mps2;
 #pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
-    pvx_[i] = vx_[i] + h * (fx_[i] * inv_m_[i] + g.x());
-    pvy_[i] = vy_[i] + h * (fy_[i] * inv_m_[i] + g.y());
-    pvz_[i] = vz_[i] + h * (fz_[i] * inv_m_[i] + g.z());
-    pwx_[i] = wx_[i] + h * tx_[i] * inv_i_[i];
-    pwy_[i] = wy_[i] + h * ty_[i] * inv_i_[i];
-    pwz_[i] = wz_[i] + h * tz_[i] * inv_i_[i];
+    pvx_[i] = vx_[i];
+    pvy_[i] = vy_[i];
+    pvz_[i] = vz_[i];
+    pwx_[i] = wx_[i];
+    pwy_[i] = wy_[i];
+    pwz_[i] = wz_[i];
   }
 }
 

@@ -138,9 +138,11 @@ class DemWorld {
   // Hertz contact duration of two of the smallest spheres meeting at v_ref_mps:
   // t_c = 2.87·(m*²/(R*·E*²·v))^(1/5) (Johnson 1985, §11.4).
   double contact_time_s(double v_ref_mps = 1.0) const;
-  // The default contact step: t_c(1 m/s)/12, documented in docs/gravel.md (a normal
-  // impact then resolves its restitution within ~3 %, and results move < 3 % when it halves).
-  double default_time_step_s() const { return contact_time_s(1.0) / 12.0; }
+  // The default contact step: t_c(1 m/s)/24 (docs/gravel.md, Time step). Not the normal
+  // impact but the rotation of a loaded grain, damped by its tangential dashpots, sets it:
+  // at t_c/12 contacts loaded like those ahead of a dragged plate (a bed under ~100× its
+  // weight) are unstable and slip; at t_c/24 they hold up to ~1000×.
+  double default_time_step_s() const { return contact_time_s(1.0) / 24.0; }
   const DemTimers& timers() const { return timers_; }
   void reset_timers() { timers_ = DemTimers{}; }
 
@@ -172,8 +174,8 @@ class DemWorld {
   // Particles (n each).
   std::vector<double> x_, y_, z_, vx_, vy_, vz_, wx_, wy_, wz_;
   std::vector<double> fx_, fy_, fz_, tx_, ty_, tz_;  // contact force and torque
-  // Velocities predicted to the end of the step, v + ½dt·a (awake grains; sleepers: v = 0),
-  // computed once per step for every contact kernel.
+  // Velocities the contact kernels use: the half-step velocities (awake grains; sleepers:
+  // v = 0), copied once per step (no extrapolation, see predict_velocities).
   std::vector<double> pvx_, pvy_, pvz_, pwx_, pwy_, pwz_;
   std::vector<double> ex_;  // (n × 6) wall + body force and torque of this step
   std::vector<char> wall_touch_;  // (n) touched a wall last step (history to clear)

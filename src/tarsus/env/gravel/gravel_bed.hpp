@@ -22,7 +22,9 @@ struct BedSpec {
   double settle_max_s = 2.0;     // simulated-time cap of each settling phase
 };
 
-inline constexpr std::uint32_t kBedFormatVersion = 2;  // 2: random-cloud pour
+// 2: random-cloud pour; 3: settled with the half-step contact velocities at t_c/24
+// (beds settled by the unstable earlier scheme are not reused).
+inline constexpr std::uint32_t kBedFormatVersion = 3;
 
 // FNV-1a 64 of the spec's canonical text and the format version.
 std::uint64_t bed_hash(const BedSpec& spec);

@@ -21,7 +21,7 @@ struct GravelParams {
   double friction = 0.6;               // grain–grain Coulomb μ
   double rolling_friction = 0.5;       // EPSD2 μ_r: angle of repose ≈ 36° (docs/gravel.md)
   double wall_friction = 0.6;          // grain–wall and grain–leg μ
-  double time_step_s = 0.0;            // contact step; 0: t_c/12 (DemWorld::default_time_step_s)
+  double time_step_s = 0.0;            // contact step; 0: t_c/24 (DemWorld::default_time_step_s)
   std::uint64_t seed = 1;              // of the poured bed
 };
 

@@ -34,7 +34,7 @@ ValidationResult restitution() {
   for (int k = 0; k < 20000 && (w.velocity(0).z() < 0 || w.position(0).z() < r); ++k) w.step(dt);
   return make_relative_result("gravel/restitution/floor-0.5mps", "restitution",
                               w.velocity(0).z() / 0.5, 0.3, 0.07, "DESIGN §3 (e = 0.3)",
-                              "default step t_c/12; < 3 % at half the step");
+                              "default step t_c/24; < 3 % at half the step");
 }
 
 ValidationResult repose_case() {
@@ -64,16 +64,6 @@ BedSpec deep_bed() {
   s.container_x_m = 0.30;
   s.container_y_m = 0.14;
   s.depth_m = 0.09;
-  return s;
-}
-
-// Small bed of the dt/E sensitivity case (cheap to rebuild with E halved).
-BedSpec small_bed(const GravelParams& m) {
-  BedSpec s;
-  s.material = m;
-  s.container_x_m = 0.16;
-  s.container_y_m = 0.10;
-  s.depth_m = 0.05;
   return s;
 }
 
@@ -124,35 +114,38 @@ std::vector<ValidationResult> drag_cases() {
   return out;
 }
 
-// Mean drag of a 40 mm plate at 25 mm in the small bed of gravel-8mm; contact: another
+// Mean drag of the 40 mm plate at 30 mm in the deep bed (the RFT case); contact: another
 // material for the run (the same packing, re-settled with it); dt_s > 0: contact step.
-double small_bed_drag_n(const std::optional<GravelParams>& contact, double dt_s) {
+// (Until 2026-12-12 a small bed, 0.16 × 0.10 × 0.05 m with the plate at 25 mm: its floor
+// 3 d under the plate and walls 4 d beside it jam the flow, and a jammed drag is elastic,
+// set by E: with the time-step defect fixed it moved 29 % when E was halved.)
+double sensitivity_drag_n(const std::optional<GravelParams>& contact, double dt_s) {
   GravelEnvironmentOptions eo;
-  eo.bed = small_bed(gravel_preset("gravel-8mm"));
+  eo.bed = deep_bed();
   eo.contact_material = contact;
   eo.contact_dt_s = dt_s;
   GravelEnvironment env(eo);
-  return probes::plate_drag(env, drag_options(0.025, 0.04, 0.06)).mean_drag_n;
+  return probes::plate_drag(env, drag_options(0.03, 0.04, 0.08)).mean_drag_n;
 }
 
 std::vector<ValidationResult> sensitivity_cases() {
   const GravelParams base = gravel_preset("gravel-8mm");
   GravelEnvironmentOptions eo;
-  eo.bed = small_bed(base);
+  eo.bed = deep_bed();
   const double dt = GravelEnvironment(eo).contact_dt_s();
   GravelParams half_e = base;
   half_e.youngs_modulus_pa = 0.5 * base.youngs_modulus_pa;
-  const double f0 = small_bed_drag_n(std::nullopt, 0.0);
-  const double f_dt = small_bed_drag_n(std::nullopt, 0.5 * dt);
-  const double f_e = small_bed_drag_n(half_e, 0.0);
+  const double f0 = sensitivity_drag_n(std::nullopt, 0.0);
+  const double f_dt = sensitivity_drag_n(std::nullopt, 0.5 * dt);
+  const double f_e = sensitivity_drag_n(half_e, 0.0);
   const char* src = "REFERENCES.md (Gravel): results must not change materially when E or dt "
                     "is changed by 2×";
-  char buf[160];
+  char buf[200];
   ValidationResult a = make_relative_result("gravel/sensitivity/half-dt", "drag_n", f_dt, f0,
                                             0.10, src);
   std::snprintf(buf, sizeof buf,
-                "40 mm plate at 25 mm, bed 0.16×0.10×0.05 m; the same bed run at dt %.3g s "
-                "instead of %.3g s", 0.5 * dt, dt);
+                "40 mm plate at 30 mm, bed 0.30×0.14×0.09 m; the same bed run at dt %.3g s "
+                "instead of %.3g s (%.2f N)", 0.5 * dt, dt, f0);
   a.note = buf;
   ValidationResult b = make_relative_result("gravel/sensitivity/half-E", "drag_n", f_e, f0,
                                             0.10, src);
