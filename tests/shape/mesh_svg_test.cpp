@@ -28,8 +28,8 @@ TEST(MeshSvg, SquareRodShowsItsVisibleFacesInEachView) {
     // A box of 12 triangles: 2 facing the front viewer, 2 the side viewer, 6 (front, side
     // and top faces) the oblique viewer.
     EXPECT_EQ(count(svg, "<polygon"), 2 + 2 + 6);
-    EXPECT_EQ(count(svg, "<line"), 3 * 12);   // envelope edges per view
-    EXPECT_EQ(count(svg, "<circle"), 3);      // joint axis per view
+    EXPECT_EQ(count(svg, "<line"), 3 * 12);  // envelope edges per view
+    EXPECT_EQ(count(svg, "<circle"), 3);     // joint axis per view
   }
 }
 

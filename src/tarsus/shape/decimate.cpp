@@ -13,6 +13,8 @@
 #include <tuple>
 #include <vector>
 
+#include "tarsus/shape/self_intersection.hpp"
+
 namespace tarsus {
 
 namespace {
@@ -21,9 +23,8 @@ namespace {
 using Quadric = std::array<double, 10>;
 
 Quadric plane_quadric(const Vec3& n, double d, double w) {
-  return {w * n.x() * n.x(), w * n.x() * n.y(), w * n.x() * n.z(), w * n.x() * d,
-          w * n.y() * n.y(), w * n.y() * n.z(), w * n.y() * d,     w * n.z() * n.z(),
-          w * n.z() * d,     w * d * d};
+  return {w * n.x() * n.x(), w * n.x() * n.y(), w * n.x() * n.z(), w * n.x() * d, w * n.y() * n.y(),
+          w * n.y() * n.z(), w * n.y() * d,     w * n.z() * n.z(), w * n.z() * d, w * d * d};
 }
 
 double evaluate(const Quadric& q, const Vec3& p) {
@@ -44,10 +45,17 @@ struct Candidate {
 class Simplifier {
  public:
   Simplifier(const TriangleMesh& m, const DecimateOptions& opt)
-      : pos_(m.vertices), tri_(m.triangles), alive_(m.triangles.size(), 1),
-        faces_of_(m.vertices.size()), quadric_(m.vertices.size(), Quadric{}),
-        stamp_(m.vertices.size(), 0), cos_max_(std::cos(opt.max_normal_deviation_deg * std::numbers::pi / 180.0)),
-        target_(opt.target_faces), live_faces_(m.triangles.size()), lock_top_(opt.lock_top_plane) {
+      : pos_(m.vertices),
+        tri_(m.triangles),
+        alive_(m.triangles.size(), 1),
+        faces_of_(m.vertices.size()),
+        quadric_(m.vertices.size(), Quadric{}),
+        stamp_(m.vertices.size(), 0),
+        cos_max_(std::cos(opt.max_normal_deviation_deg * std::numbers::pi / 180.0)),
+        target_(opt.target_faces),
+        live_faces_(m.triangles.size()),
+        lock_top_(opt.lock_top_plane),
+        guard_(opt.prevent_self_intersection) {
     for (std::size_t f = 0; f < tri_.size(); ++f) {
       const auto& t = tri_[f];
       const Vec3 n = (pos_[t[1]] - pos_[t[0]]).cross(pos_[t[2]] - pos_[t[0]]);
@@ -62,6 +70,7 @@ class Simplifier {
       for (int c = 0; c < 3; ++c) faces_of_[t[c]].push_back(static_cast<int>(f));
     }
     blocked_.assign(pos_.size(), 0);
+    if (guard_) init_face_grid();
     for (std::size_t v = 0; v < pos_.size(); ++v) push_edges(static_cast<int>(v), true);
   }
 
@@ -122,7 +131,8 @@ class Simplifier {
     neighbours(u, nu_);
     neighbours(v, nv_);
     common_.clear();
-    std::set_intersection(nu_.begin(), nu_.end(), nv_.begin(), nv_.end(), std::back_inserter(common_));
+    std::set_intersection(nu_.begin(), nu_.end(), nv_.begin(), nv_.end(),
+                          std::back_inserter(common_));
     if (common_.size() != 2) return false;
     for (int o : opposite) {
       if (!std::binary_search(common_.begin(), common_.end(), o)) return false;
@@ -141,7 +151,92 @@ class Simplifier {
       if (l1 <= 1e-12 * (1.0 + l0)) return false;
       if (l0 > 0.0 && n0.dot(n1) < cos_max_ * l0 * l1) return false;
     }
-    return true;
+    return !guard_ || !collapse_crosses(u, v);
+  }
+
+  // Face grid for the guard: cubic cells over the mesh's box, about four of the input's
+  // faces per cell (measured: 29 ms of processor time per random leg against 34 ms with
+  // cells sized for the target count; 9 ms without the guard). A face is listed in every cell its
+  // box touches; a moved face is listed again for its new box (stale entries are harmless: the pair
+  // test checks the boxes).
+  void init_face_grid() {
+    lo_ = Vec3::Constant(1e300);
+    Vec3 hi = Vec3::Constant(-1e300);
+    for (const Vec3& p : pos_) {
+      lo_ = lo_.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const Vec3 ext = (hi - lo_).cwiseMax(Vec3::Constant(1e-9));
+    const double faces = static_cast<double>(std::max<std::size_t>(tri_.size() / 4, 64));
+    cell_ = std::max(std::cbrt(ext.x() * ext.y() * ext.z() / faces), ext.maxCoeff() / 128.0);
+    for (int a = 0; a < 3; ++a) dims_[a] = std::max(1, static_cast<int>(std::ceil(ext[a] / cell_)));
+    cells_.assign(static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2], {});
+    visit_.assign(tri_.size(), 0);
+    for (std::size_t f = 0; f < tri_.size(); ++f) list_face(static_cast<int>(f));
+  }
+
+  std::array<int, 6> cell_range(const Vec3& lo, const Vec3& hi) const {
+    std::array<int, 6> r{};
+    for (int a = 0; a < 3; ++a) {
+      r[a] = std::clamp(static_cast<int>(std::floor((lo[a] - lo_[a]) / cell_)), 0, dims_[a] - 1);
+      r[a + 3] =
+          std::clamp(static_cast<int>(std::floor((hi[a] - lo_[a]) / cell_)), 0, dims_[a] - 1);
+    }
+    return r;
+  }
+
+  void list_face(int f) {
+    const auto& t = tri_[f];
+    const Vec3 lo = pos_[t[0]].cwiseMin(pos_[t[1]]).cwiseMin(pos_[t[2]]);
+    const Vec3 hi = pos_[t[0]].cwiseMax(pos_[t[1]]).cwiseMax(pos_[t[2]]);
+    const auto r = cell_range(lo, hi);
+    for (int z = r[2]; z <= r[5]; ++z)
+      for (int y = r[1]; y <= r[4]; ++y)
+        for (int x = r[0]; x <= r[3]; ++x)
+          cells_[(static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x].push_back(f);
+  }
+
+  // Would a face moved by collapsing u into v cross any face of the collapsed mesh? Faces
+  // are compared as they would be after the collapse (u renamed v; the two faces on the
+  // edge gone).
+  bool collapse_crosses(int u, int v) {
+    auto after = [&](int f, std::array<int, 3>& t, std::array<Vec3, 3>& p) {
+      t = tri_[f];
+      for (int c = 0; c < 3; ++c) {
+        if (t[c] == u) t[c] = v;
+        p[c] = pos_[t[c]];
+      }
+    };
+    for (int f : faces_of_[u]) {
+      const auto& tf = tri_[f];
+      if (tf[0] == v || tf[1] == v || tf[2] == v) continue;  // removed by the collapse
+      std::array<int, 3> ta{};
+      std::array<Vec3, 3> pa;
+      after(f, ta, pa);
+      const Vec3 lo = pa[0].cwiseMin(pa[1]).cwiseMin(pa[2]),
+                 hi = pa[0].cwiseMax(pa[1]).cwiseMax(pa[2]);
+      const auto r = cell_range(lo, hi);
+      ++visit_stamp_;
+      for (int z = r[2]; z <= r[5]; ++z)
+        for (int y = r[1]; y <= r[4]; ++y)
+          for (int x = r[0]; x <= r[3]; ++x)
+            for (int g : cells_[(static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x]) {
+              if (g == f || !alive_[g] || visit_[g] == visit_stamp_) continue;
+              visit_[g] = visit_stamp_;
+              const auto& tg = tri_[g];
+              const bool has_u = tg[0] == u || tg[1] == u || tg[2] == u;
+              const bool has_v = tg[0] == v || tg[1] == v || tg[2] == v;
+              if (has_u && has_v) continue;  // removed by the collapse
+              std::array<int, 3> tb{};
+              std::array<Vec3, 3> pb;
+              after(g, tb, pb);
+              const Vec3 glo = pb[0].cwiseMin(pb[1]).cwiseMin(pb[2]),
+                         ghi = pb[0].cwiseMax(pb[1]).cwiseMax(pb[2]);
+              if ((glo.array() > hi.array()).any() || (lo.array() > ghi.array()).any()) continue;
+              if (triangles_cross(ta, pa, tb, pb)) return true;
+            }
+    }
+    return false;
   }
 
   bool dead_vertex(int v) const { return faces_of_[v].empty(); }
@@ -161,6 +256,7 @@ class Simplifier {
         for (int c = 0; c < 3; ++c)
           if (t[c] == u) t[c] = v;
         faces_of_[v].push_back(f);
+        if (guard_) list_face(f);
       }
     }
     faces_of_[u].clear();
@@ -208,6 +304,14 @@ class Simplifier {
   std::size_t target_;
   std::size_t live_faces_;
   bool lock_top_;
+  bool guard_;
+  // Self-intersection guard: face grid (see init_face_grid).
+  Vec3 lo_ = Vec3::Zero();
+  double cell_ = 1.0;
+  std::array<int, 3> dims_{1, 1, 1};
+  std::vector<std::vector<int>> cells_;
+  std::vector<unsigned> visit_;
+  unsigned visit_stamp_ = 0;
   std::priority_queue<Candidate, std::vector<Candidate>, std::greater<>> heap_;
   std::vector<int> scratch_, nu_, nv_, common_, ring_;
 };

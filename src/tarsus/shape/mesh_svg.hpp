@@ -17,9 +17,9 @@
 namespace tarsus {
 
 struct MeshSvgOptions {
-  double px_per_mm = 1.5;  // scale of both views
-  std::string title;       // drawn above the views and as the SVG <title>; may be empty
-  std::string description; // the SVG <desc>; may be empty
+  double px_per_mm = 1.5;   // scale of both views
+  std::string title;        // drawn above the views and as the SVG <title>; may be empty
+  std::string description;  // the SVG <desc>; may be empty
 };
 
 // `mesh` in metres (grid frame). An empty mesh gives the envelope outlines only.

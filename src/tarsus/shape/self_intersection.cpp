@@ -31,7 +31,10 @@ bool segment_hits_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Ve
   return t > eps && t < 1.0 - eps;
 }
 
-bool triangles_cross(const TriangleMesh& m, const std::array<int, 3>& ta, const std::array<int, 3>& tb) {
+}  // namespace
+
+bool triangles_cross(const std::array<int, 3>& ta, const std::array<Vec3, 3>& pa,
+                     const std::array<int, 3>& tb, const std::array<Vec3, 3>& pb) {
   int shared = 0, sa = -1, sb = -1;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
@@ -41,27 +44,29 @@ bool triangles_cross(const TriangleMesh& m, const std::array<int, 3>& ta, const 
         sb = j;
       }
   if (shared >= 2) return false;
-  auto V = [&](int idx) -> const Vec3& { return m.vertices[static_cast<std::size_t>(idx)]; };
-  const Vec3 &a0 = V(ta[0]), &a1 = V(ta[1]), &a2 = V(ta[2]);
-  const Vec3 &b0 = V(tb[0]), &b1 = V(tb[1]), &b2 = V(tb[2]);
   if (shared == 1) {
     // Only the edges opposite the shared vertex.
-    const Vec3& pa = V(ta[(sa + 1) % 3]);
-    const Vec3& qa = V(ta[(sa + 2) % 3]);
-    const Vec3& pb = V(tb[(sb + 1) % 3]);
-    const Vec3& qb = V(tb[(sb + 2) % 3]);
-    return segment_hits_triangle(pa, qa, b0, b1, b2) || segment_hits_triangle(pb, qb, a0, a1, a2);
+    return segment_hits_triangle(pa[(sa + 1) % 3], pa[(sa + 2) % 3], pb[0], pb[1], pb[2]) ||
+           segment_hits_triangle(pb[(sb + 1) % 3], pb[(sb + 2) % 3], pa[0], pa[1], pa[2]);
   }
-  return segment_hits_triangle(a0, a1, b0, b1, b2) || segment_hits_triangle(a1, a2, b0, b1, b2) ||
-         segment_hits_triangle(a2, a0, b0, b1, b2) || segment_hits_triangle(b0, b1, a0, a1, a2) ||
-         segment_hits_triangle(b1, b2, a0, a1, a2) || segment_hits_triangle(b2, b0, a0, a1, a2);
+  for (int e = 0; e < 3; ++e)
+    if (segment_hits_triangle(pa[e], pa[(e + 1) % 3], pb[0], pb[1], pb[2]) ||
+        segment_hits_triangle(pb[e], pb[(e + 1) % 3], pa[0], pa[1], pa[2]))
+      return true;
+  return false;
 }
 
-}  // namespace
-
 std::optional<std::pair<int, int>> find_self_intersection(const TriangleMesh& mesh) {
+  const auto pairs = find_self_intersections(mesh, 1);
+  if (pairs.empty()) return std::nullopt;
+  return pairs.front();
+}
+
+std::vector<std::pair<int, int>> find_self_intersections(const TriangleMesh& mesh,
+                                                         std::size_t max_pairs) {
+  std::vector<std::pair<int, int>> found;
   const std::size_t nt = mesh.triangles.size();
-  if (nt < 2) return std::nullopt;
+  if (nt < 2 || max_pairs == 0) return found;
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (const Vec3& v : mesh.vertices) {
     lo = lo.cwiseMin(v);
@@ -81,7 +86,8 @@ std::optional<std::pair<int, int>> find_self_intersection(const TriangleMesh& me
   const double cell = std::max(std::cbrt(ext.x() * ext.y() * ext.z() / static_cast<double>(nt)),
                                ext.maxCoeff() / 64.0);
   std::array<int, 3> n{};
-  for (int a = 0; a < 3; ++a) n[static_cast<std::size_t>(a)] = std::max(1, static_cast<int>(std::ceil(ext[a] / cell)));
+  for (int a = 0; a < 3; ++a)
+    n[static_cast<std::size_t>(a)] = std::max(1, static_cast<int>(std::ceil(ext[a] / cell)));
   auto cell_of = [&](double x, int a) {
     return std::clamp(static_cast<int>((x - lo[a]) / cell), 0, n[static_cast<std::size_t>(a)] - 1);
   };
@@ -101,7 +107,8 @@ std::optional<std::pair<int, int>> find_self_intersection(const TriangleMesh& me
   for (std::size_t c = 0; c < cells.size(); ++c) {
     const auto& list = cells[c];
     const int cx = static_cast<int>(c % static_cast<std::size_t>(n[0]));
-    const int cy = static_cast<int>((c / static_cast<std::size_t>(n[0])) % static_cast<std::size_t>(n[1]));
+    const int cy =
+        static_cast<int>((c / static_cast<std::size_t>(n[0])) % static_cast<std::size_t>(n[1]));
     const int cz = static_cast<int>(c / (static_cast<std::size_t>(n[0]) * n[1]));
     for (std::size_t p = 0; p < list.size(); ++p) {
       for (std::size_t q = p + 1; q < list.size(); ++q) {
@@ -110,14 +117,23 @@ std::optional<std::pair<int, int>> find_self_intersection(const TriangleMesh& me
         if ((tlo[ia].array() > thi[ib].array()).any() || (tlo[ib].array() > thi[ia].array()).any())
           continue;
         const auto &ra = range[ia], &rb = range[ib];
-        if (std::max(ra[0], rb[0]) != cx || std::max(ra[1], rb[1]) != cy || std::max(ra[2], rb[2]) != cz)
+        if (std::max(ra[0], rb[0]) != cx || std::max(ra[1], rb[1]) != cy ||
+            std::max(ra[2], rb[2]) != cz)
           continue;
-        if (triangles_cross(mesh, mesh.triangles[ia], mesh.triangles[ib]))
-          return std::make_pair(list[p], list[q]);
+        const auto &ta = mesh.triangles[ia], &tb = mesh.triangles[ib];
+        auto corners = [&](const std::array<int, 3>& t) {
+          return std::array<Vec3, 3>{mesh.vertices[static_cast<std::size_t>(t[0])],
+                                     mesh.vertices[static_cast<std::size_t>(t[1])],
+                                     mesh.vertices[static_cast<std::size_t>(t[2])]};
+        };
+        if (triangles_cross(ta, corners(ta), tb, corners(tb))) {
+          found.emplace_back(list[p], list[q]);
+          if (found.size() >= max_pairs) return found;
+        }
       }
     }
   }
-  return std::nullopt;
+  return found;
 }
 
 }  // namespace tarsus

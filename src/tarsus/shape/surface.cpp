@@ -1,14 +1,15 @@
 #include "tarsus/shape/surface.hpp"
 
-#include "tarsus/shape/decimate.hpp"
-#include "tarsus/shape/union_find.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
 #include <vector>
+
+#include "tarsus/shape/decimate.hpp"
+#include "tarsus/shape/self_intersection.hpp"
+#include "tarsus/shape/union_find.hpp"
 
 namespace tarsus {
 
@@ -112,7 +113,8 @@ PolySurface build_polygons(const VoxelGrid& g) {
             const auto& a = f.corners[s[p] % 4];
             const auto& b = f.corners[(s[p] % 4 + 1) % 4];
             midpoint[s[p]] = midpoint[s[q]] = static_cast<int>(out.vertices.size());
-            out.vertices.emplace_back(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]));
+            out.vertices.emplace_back(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]),
+                                      0.5 * (a[2] + b[2]));
           }
     } else {
       throw std::logic_error("cuberille: grid edge with an odd number of faces");
@@ -216,9 +218,11 @@ TriangleMesh triangulate(const PolySurface& s) {
   return m;
 }
 
-// Moves every vertex along its (area-weighted) normal by δ = (V_target − V)/A, twice:
-// first order in δ, the volume changes by A·δ. Vertices on y = 0 move within the plane.
-void restore_volume(TriangleMesh& m, double target_volume) {
+// Moves every vertex v along its (area-weighted) normal by w_v·δ, δ = (V_target − V)/A_w,
+// four passes: first order in δ the volume changes by A_w·δ, A_w = Σ over faces of the
+// area times the mean weight of its corners (with every w_v = 1, the area). Vertices on
+// y = 0 move within the plane.
+void offset_to_volume(TriangleMesh& m, double target_volume, const std::vector<double>& weight) {
   std::vector<Vec3> normal(m.vertices.size());
   for (int pass = 0; pass < 4; ++pass) {
     std::fill(normal.begin(), normal.end(), Vec3::Zero());
@@ -227,7 +231,8 @@ void restore_volume(TriangleMesh& m, double target_volume) {
       const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
       const Vec3 n = (b - a).cross(c - a);  // twice the area, outward
       volume += a.dot(b.cross(c)) / 6.0;
-      area += 0.5 * n.norm();
+      const double w = weight[t[0]] + weight[t[1]] + weight[t[2]];
+      area += w == 3.0 ? 0.5 * n.norm() : 0.5 * n.norm() * w / 3.0;
       for (int q = 0; q < 3; ++q) normal[t[q]] += n;
     }
     if (area <= 0.0) return;
@@ -236,9 +241,39 @@ void restore_volume(TriangleMesh& m, double target_volume) {
       Vec3 n = normal[v];
       if (m.vertices[v].y() == 0.0) n.y() = 0.0;
       const double len = n.norm();
-      if (len > 0.0) m.vertices[v] += (delta / len) * n;
+      if (len > 0.0 && weight[v] > 0.0) m.vertices[v] += (weight[v] * delta / len) * n;
     }
   }
+}
+
+// Volume restoration that never makes the surface cross itself. The offset can close a
+// thin gap (a narrow slot between two splines, two parts meeting along a voxel edge), so
+// after each try the weight of every vertex of a crossing face is halved (1, ½, ¼, then 0:
+// that vertex stays where decimation left it) and the offset redone, the other vertices
+// carrying more of the volume. A mesh without crossings takes one try and comes out
+// exactly as before; if crossings remain after kMaxTries the decimated surface is kept. A surface
+// that crosses itself before the offset (OpenMesh's decimater has no guard) gets the plain offset.
+void restore_volume(TriangleMesh& m, double target_volume) {
+  constexpr int kMaxTries = 12;
+  std::vector<double> weight(m.vertices.size(), 1.0);
+  if (find_self_intersection(m)) {
+    offset_to_volume(m, target_volume, weight);
+    return;
+  }
+  const std::vector<Vec3> decimated = m.vertices;
+  for (int attempt = 0; attempt < kMaxTries; ++attempt) {
+    m.vertices = decimated;
+    offset_to_volume(m, target_volume, weight);
+    const auto crossings = find_self_intersections(m);
+    if (crossings.empty()) return;
+    std::vector<char> hit(m.vertices.size(), 0);
+    for (const auto& [a, b] : crossings)
+      for (int t : {a, b})
+        for (int q = 0; q < 3; ++q) hit[m.triangles[t][q]] = 1;
+    for (std::size_t v = 0; v < weight.size(); ++v)
+      if (hit[v]) weight[v] = weight[v] > 0.2 ? 0.5 * weight[v] : 0.0;  // 1, ½, ¼, then 0
+  }
+  m.vertices = decimated;
 }
 
 }  // namespace
@@ -257,12 +292,19 @@ SurfaceResult build_surface(const VoxelGrid& grid, const SurfaceOptions& opt) {
     d.target_faces = static_cast<std::size_t>(
         std::lround(opt.keep_fraction * static_cast<double>(tri.triangles.size())));
     d.max_normal_deviation_deg = opt.max_normal_deviation_deg;
+    d.prevent_self_intersection = opt.prevent_self_intersection;
     res.mesh = opt.use_openmesh ? decimate_openmesh(tri, d) : decimate_quadric(tri, d);
   } else {
     res.mesh = std::move(tri);
   }
   res.faces_after_decimation = res.mesh.triangles.size();
-  if (opt.restore_volume) restore_volume(res.mesh, static_cast<double>(grid.count()));
+  if (opt.restore_volume) {
+    if (opt.prevent_self_intersection)
+      restore_volume(res.mesh, static_cast<double>(grid.count()));
+    else
+      offset_to_volume(res.mesh, static_cast<double>(grid.count()),
+                       std::vector<double>(res.mesh.vertices.size(), 1.0));
+  }
   const double h = grid.voxel_size_m();
   for (Vec3& p : res.mesh.vertices) p *= h;
   return res;

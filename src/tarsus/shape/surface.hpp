@@ -14,11 +14,17 @@
 //    flat.
 // 3. Quads split into triangles, then quadric-error decimation (decimate.hpp: the rules of
 //    OpenMesh's DecimaterT + ModQuadricT + ModNormalFlippingT, about 50× faster) to
-//    keep_fraction of the faces; the link condition keeps the surface a closed manifold.
+//    keep_fraction of the faces; the link condition keeps the surface a closed manifold,
+//    and a collapse that would make a face cross another is refused.
 // 4. Volume restoration: Taubin smoothing keeps the volume within ~2 %, but collapsing
 //    edges of the rounded surface onto existing vertices cuts its convex parts (−5 to
 //    −45 % on thin legs), so every vertex is moved along its normal by
 //    δ = (V_voxels − V)/area (four passes); mesh and voxel mass properties then agree.
+//    Where the offset would make the surface cross itself (thin gaps, parts meeting along
+//    a voxel edge) those vertices and their neighbours keep their decimated position
+//    and the rest carries the volume (surface.cpp, restore_volume). Without these two
+//    guards 31 of 40 random legs self-intersected (24 already after decimation); with
+//    them none do (tests/shape/surface_self_intersection_test.cpp).
 // 5. Scaled to metres in the grid frame (see voxel_grid.hpp).
 #include <cstddef>
 
@@ -36,6 +42,9 @@ struct SurfaceOptions {
   bool restore_volume = true;          // offset along normals back to the voxel volume
   bool decimate = true;
   bool use_openmesh = false;           // OpenMesh DecimaterT instead of decimate_quadric
+  // Keep the surface free of self-intersections (decimate.hpp's collapse guard, and the
+  // volume offset frozen where it would make faces cross; step 3 and 4 above).
+  bool prevent_self_intersection = true;
 };
 
 struct SurfaceResult {
