@@ -28,7 +28,7 @@ struct ProbeOptions {
   std::string material;  // gravel: preset name or .toml ("" = gravel-8mm)
   std::string fluid = "water";  // fluid: preset name or .toml
   std::string box = "0.04,0.04,0.04";  // fluid submerged-box: X,Y,Z in m
-  double column_width_m = 0.1;         // fluid dam-break
+  double column_width_m = fluid::kMartinMoyceColumnM;  // fluid dam-break (the reference's 2.25 in)
   bool depth_given = false, speed_given = false;
   bool json = false;
 };
@@ -143,8 +143,14 @@ void run_fluid(const ProbeOptions& o) {
     values = {{"speed_mps", po.speed_mps},
               {"mean_drag_n", r.mean_drag_n},
               {"drag_coefficient", r.drag_coefficient},
+              {"drag_coefficient_free", r.drag_coefficient_free},
+              {"blockage", r.blockage},
               {"reference_cd", r.reference_cd},
               {"reynolds", r.reynolds},
+              {"reynolds_model", r.reynolds_model},
+              {"drag_from_front_n", r.front_force_n},
+              {"drag_from_rear_n", r.rear_force_n},
+              {"drag_viscous_n", r.viscous_force_n},
               {"particles", static_cast<double>(r.particles)},
               {"wall_s", r.wall_s}};
   }

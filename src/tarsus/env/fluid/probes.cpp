@@ -290,10 +290,19 @@ PlateDragResult plate_drag(const FluidParams& p, const PlateDragOptions& o) {
   const Vec3 half(0.5 * o.thickness_m, 0.5 * o.side_m, 0.5 * o.side_m);
   const Vec3 c(x0, 0.0, -o.depth_m);
   s.set_fluid(without(fill_block(lo, hi, d0), c - half, c + half));
-  s.set_static_boundary(container_walls(p, lo, Vec3(hi.x(), hi.y(), 0.05)));
+  if (o.lid) {
+    // Closed box: walls and lid ½ d0 behind the fluid's faces, as container_walls.
+    const Vec3 w = Vec3::Constant(0.5 * d0);
+    s.set_static_boundary(sample_box_surface(lo - w, hi + w, d0, false));
+  } else {
+    s.set_static_boundary(container_walls(p, lo, Vec3(hi.x(), hi.y(), 0.05)));
+  }
   const double off = p.boundary_offset * d0;
   const Vec3 shrink = Vec3::Constant(off).cwiseMin(half);
-  s.set_body(sample_box_surface(-half + shrink, half - shrink, d0, false));
+  const std::vector<Vec3> plate = sample_box_surface(-half + shrink, half - shrink, d0, false);
+  const std::vector<double> plate_vol = akinci_volumes(plate, s.support_m(), d0);
+  const CubicSplineKernel kernel(s.support_m());
+  s.set_body(plate);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = c;
   s.set_body_motion(pose, Vec3::Zero(), Vec3::Zero());
@@ -306,7 +315,7 @@ PlateDragResult plate_drag(const FluidParams& p, const PlateDragOptions& o) {
   Vec3 j, l;
   s.take_body_impulse(j, l);
   double t = 0.0, t_sample = 0.0, j_window = 0.0, window = 0.0;
-  double pf = 0.0, pb = 0.0;
+  double pf = 0.0, pb = 0.0, ff = 0.0, fr = 0.0;
   long nf = 0, nb = 0;
   while (t < run - 1e-12) {
     const double next = std::min(run, t_sample + o.sample_dt_s);
@@ -315,10 +324,25 @@ PlateDragResult plate_drag(const FluidParams& p, const PlateDragOptions& o) {
       s.step(dt);
       t += dt;
       if (t <= t_skip) continue;
-      // Pressure of the fluid touching each face (within 1.5 d0 of it, over its area).
+      // Pressure of the fluid touching each face (within 1.5 d0 of it, over its area), and
+      // the pressure force of the fluid ahead / behind on the plate (positions after the
+      // step: the plate moved V Δt, 0.06 d0 at the defaults, since the force was applied).
       const double xp = s.body_pose().translation().x();
+      const double reach = s.support_m();
       for (std::size_t i = 0; i < s.fluid_count(); ++i) {
         const Vec3 x = s.position(i);
+        if (std::abs(x.x() - xp) < reach + half.x() && std::abs(x.y()) < reach + half.y() &&
+            std::abs(x.z() - c.z()) < reach + half.z()) {
+          double fx = 0.0;  // x of Σ_b V_b ∇W_ib
+          for (std::size_t b = 0; b < plate.size(); ++b) {
+            const Vec3 d = x - (plate[b] + Vec3(xp, c.y(), c.z()));
+            const double r = d.norm();
+            if (r < reach) fx += plate_vol[b] * kernel.grad_factor(r) * d.x();
+          }
+          // Drag = −F_x on the plate = −m κ_i Σ V_b ∇W_ib,x (Δt cancels: impulse / Δt).
+          const double f = -s.particle_mass_kg() * s.pressure_pa(i) / rho * fx * dt;
+          (x.x() > xp ? ff : fr) += f;
+        }
         if (std::abs(x.y()) > half.y() || std::abs(x.z() - c.z()) > half.z()) continue;
         const double dx = x.x() - xp;
         const double dp = s.pressure_pa(i) - rho * g * (-x.z());
@@ -352,6 +376,12 @@ PlateDragResult plate_drag(const FluidParams& p, const PlateDragOptions& o) {
              : r.drag_coefficient;
   r.front_pressure_pa = nf ? pf / static_cast<double>(nf) : 0.0;
   r.back_pressure_pa = nb ? pb / static_cast<double>(nb) : 0.0;
+  // ff, fr were summed as impulses over every step after t_skip; the window starts at the
+  // first sample boundary at or after t_skip (a few steps later at most).
+  const double span_p = t - t_skip;
+  r.front_force_n = span_p > 0 ? ff / span_p : 0.0;
+  r.rear_force_n = span_p > 0 ? fr / span_p : 0.0;
+  r.viscous_force_n = r.mean_drag_n - r.front_force_n - r.rear_force_n;
   r.reynolds = o.speed_mps * o.side_m * rho / std::max(p.viscosity_pa_s, 1e-12);
   r.reynolds_model = o.speed_mps * o.side_m /
                      (p.viscosity_pa_s / rho + p.artificial_viscosity_m2_per_s);

@@ -72,12 +72,16 @@ struct RestingColumnResult {
 
 RestingColumnResult resting_column(const FluidParams& p, const RestingColumnOptions& o = {});
 
-// dam-break: a column of width a and height 2a (across: `thickness_m`, free-slip walls)
+// dam-break: a column of width a and height 2a (across: `thickness_m`, between walls)
 // released at t = 0 in a tank of length `length_factor`·a; the surge front x (from the
 // column's back wall) sampled every `sample_dt_s`. Martin & Moyce (1952): T = t√(2g/a),
-// Z = x/a.
+// Z = x/a. The default column is the one of the reference series, a = 2.25 in: with the
+// model's viscosity (artificial included) the dimensionless front is not scale-free
+// (Re = a√(ga)/ν is 420 at a = 57 mm, 980 at 0.1 m), so the comparison is made at the
+// reference's own scale.
+inline constexpr double kMartinMoyceColumnM = 2.25 * 0.0254;
 struct DamBreakOptions {
-  double column_width_m = 0.1;
+  double column_width_m = kMartinMoyceColumnM;
   double thickness_m = 0.02;
   double length_factor = 6.0;
   double end_T = 3.4;            // dimensionless time to simulate to
@@ -129,6 +133,10 @@ struct PlateDragOptions {
   double tank_y_m = 0.14;
   double settle_s = 0.2;
   double sample_dt_s = 0.01;
+  // Closed channel: a rigid lid (boundary particles) at the fill height instead of a free
+  // surface, so no waves and no hydrostatic front/rear asymmetry from a raised bow
+  // (Froude number), and the blockage is that of a closed tunnel (what Maskell corrects).
+  bool lid = false;
 };
 
 struct PlateDragSample {
@@ -146,6 +154,12 @@ struct PlateDragResult {
   double reynolds_model = 0.0;         // with the model's ν (physical + artificial)
   double front_pressure_pa = 0.0;      // mean p − ρ g d of the fluid touching the front face
   double back_pressure_pa = 0.0;       // same, rear face
+  // The mean drag split by where it comes from (same window): the pressure part the fluid
+  // ahead of the plate puts on it (Akinci: Σ m V_b κ_i ∇W_ib over particles i ahead,
+  // κ_i summed over the step's solver iterations), the pressure part from the fluid
+  // behind (negative: it pushes the plate on), and the rest (viscous terms). Both pressure
+  // parts hold the hydrostatic push ρ g d A, which cancels between them.
+  double front_force_n = 0.0, rear_force_n = 0.0, viscous_force_n = 0.0;
   std::vector<PlateDragSample> samples;
   std::size_t particles = 0;
   double wall_s = 0.0;

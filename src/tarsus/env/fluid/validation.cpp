@@ -1,5 +1,7 @@
 #include "tarsus/env/fluid/validation.hpp"
 
+#include <string>
+
 #include "tarsus/core/error.hpp"
 #include "tarsus/env/fluid/probes.hpp"
 
@@ -37,19 +39,27 @@ std::vector<ValidationCase> fluid_validation_cases() {
     return std::vector<ValidationResult>{v};
   }});
   cases.push_back({"fluid/dam-break", "env", true, [] {
-    const FluidParams p = fluid_preset("water");
-    const DamBreakResult r = dam_break(p);
-    ValidationResult v;
-    v.name = "fluid/dam-break/a=0.1m";
-    v.quantity = "front_Z_max_rel_error_T>=1";
-    v.measured = dam_break_max_error(r, 1.0);
-    v.reference = 0.0;
-    v.error = v.measured;
-    v.tolerance = 0.10;
-    v.pass = v.error <= v.tolerance;
-    v.reference_source = "Martin & Moyce 1952, a = 2.25 in series (REFERENCES.md, Water)";
-    v.note = "max |Z − Z_MM|/Z_MM over samples 1 ≤ T ≤ 3.4";
-    return std::vector<ValidationResult>{v};
+    // The reference's own column (a = 2.25 in) at the preset's spacing and, as a
+    // resolution check, at half of it (23 and 46 particles over the column height).
+    std::vector<ValidationResult> out;
+    for (const double refine : {1.0, 2.0}) {
+      FluidParams p = fluid_preset("water");
+      p.spacing_m /= refine;
+      const DamBreakResult r = dam_break(p);
+      ValidationResult v;
+      v.name = "fluid/dam-break/a=2.25in,d0=" + format_number(p.spacing_m * 1e3) + "mm";
+      v.quantity = "front_Z_max_rel_error_T>=1";
+      v.measured = dam_break_max_error(r, 1.0);
+      v.reference = 0.0;
+      v.error = v.measured;
+      v.tolerance = 0.10;
+      v.pass = v.error <= v.tolerance;
+      v.reference_source = "Martin & Moyce 1952, a = 2.25 in series (REFERENCES.md, Water)";
+      v.note = "max |Z − Z_MM|/Z_MM over samples 1 ≤ T ≤ 3.4, column a = 57.15 mm, " +
+               std::to_string(r.particles) + " particles";
+      out.push_back(v);
+    }
+    return out;
   }});
   cases.push_back({"fluid/plate-drag", "env", false, [] {
     const FluidParams p = fluid_preset("water");
@@ -63,7 +73,9 @@ std::vector<ValidationCase> fluid_validation_cases() {
             format_number(r.drag_coefficient) + ", Re(model ν) = " +
             format_number(r.reynolds_model) + ", face p − ρgd: front " +
             format_number(r.front_pressure_pa) + " Pa, rear " +
-            format_number(r.back_pressure_pa) + " Pa")};
+            format_number(r.back_pressure_pa) + " Pa; drag from the fluid ahead " +
+            format_number(r.front_force_n) + " N, behind " + format_number(r.rear_force_n) +
+            " N, viscous " + format_number(r.viscous_force_n) + " N")};
   }});
   return cases;
 }
