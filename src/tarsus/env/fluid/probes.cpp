@@ -336,10 +336,10 @@ PlateDragResult plate_drag(const FluidParams& p, const PlateDragOptions& o) {
           double fx = 0.0;  // x of Σ_b V_b ∇W_ib
           for (std::size_t b = 0; b < plate.size(); ++b) {
             const Vec3 d = x - (plate[b] + Vec3(xp, c.y(), c.z()));
-            const double r = d.norm();
-            if (r < reach) fx += plate_vol[b] * kernel.grad_factor(r) * d.x();
+            const double dist = d.norm();
+            if (dist < reach) fx += plate_vol[b] * kernel.grad_factor(dist) * d.x();
           }
-          // Drag = −F_x on the plate = −m κ_i Σ V_b ∇W_ib,x (Δt cancels: impulse / Δt).
+          // Drag impulse of this step, −Δt F_x = −Δt m κ_i Σ V_b ∇W_ib,x (÷ window below).
           const double f = -s.particle_mass_kg() * s.pressure_pa(i) / rho * fx * dt;
           (x.x() > xp ? ff : fr) += f;
         }
