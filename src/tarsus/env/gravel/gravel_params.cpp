@@ -40,7 +40,7 @@ std::vector<std::string> gravel_preset_names() { return {"gravel-8mm", "gravel-8
 GravelParams gravel_preset(const std::string& name, const std::string& source) {
   GravelParams p;  // defaults are gravel-8mm (DESIGN §3)
   p.source = "DESIGN §3: 8 mm spheres, 2650 kg/m³, μ 0.6, e 0.3; E softened to 5e7 Pa "
-             "(REFERENCES, Gravel); μ_r 0.5 calibrated to a 36° angle of repose (pour test)";
+             "(REFERENCES, Gravel); μ_r 0.5: angle of repose 39.6° (pour test, docs/gravel.md)";
   if (name == "gravel-8mm") return p;
   if (name == "gravel-8mm-graded") {
     p.name = name;

@@ -19,7 +19,7 @@ struct GravelParams {
   double poisson_ratio = 0.3;
   double restitution = 0.3;
   double friction = 0.6;               // grain–grain Coulomb μ
-  double rolling_friction = 0.5;       // EPSD2 μ_r: angle of repose ≈ 36° (docs/gravel.md)
+  double rolling_friction = 0.5;       // EPSD2 μ_r: angle of repose 39.6° (docs/gravel.md)
   double wall_friction = 0.6;          // grain–wall and grain–leg μ
   double time_step_s = 0.0;            // contact step; 0: t_c/24 (DemWorld::default_time_step_s)
   std::uint64_t seed = 1;              // of the poured bed
