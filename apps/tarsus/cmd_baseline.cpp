@@ -2,6 +2,7 @@
 //                 [--out F.json] [--no-fea] [--json]
 // tarsus baseline --write-stl DIR
 // tarsus baseline [--dir DIR] --write-svg DIR
+// tarsus baseline --from RESULT.json --svg F.svg
 // Evaluates the stock tibiae (shape/stock_legs.hpp; baselines/ holds them as STL) in one
 // environment exactly as `tarsus evaluate --mesh baselines/<leg>.stl` does, and prints
 // each leg's fitness, τ̄, the environment's part and δ. --dir evaluates every .stl/.obj
@@ -41,7 +42,7 @@ namespace fs = std::filesystem;
 
 struct BaselineOptions {
   std::string env;
-  std::string soil, robot, gait, dir, out, write_stl, svg, write_svg;
+  std::string soil, robot, gait, dir, out, write_stl, svg, write_svg, from;
   bool no_fea = false;
   bool json = false;
 };
@@ -51,7 +52,9 @@ struct Leg {
   LegMesh mesh;
 };
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 std::vector<Leg> read_legs(const BaselineOptions& o, const EvaluationConfig& config) {
   LegMeshOptions mo;
@@ -61,7 +64,8 @@ std::vector<Leg> read_legs(const BaselineOptions& o, const EvaluationConfig& con
     // The stock legs as baselines/*.stl store them (millimetres, float32).
     for (const StockLeg& s : stock_legs()) {
       const std::string file = "baselines/" + s.name + ".stl";
-      legs.push_back({s.name, s.description, file, check_leg_mesh(mesh_from_stl(mesh_to_stl(s.mesh), file), file, mo)});
+      legs.push_back({s.name, s.description, file,
+                      check_leg_mesh(mesh_from_stl(mesh_to_stl(s.mesh), file), file, mo)});
     }
     return legs;
   }
@@ -69,18 +73,21 @@ std::vector<Leg> read_legs(const BaselineOptions& o, const EvaluationConfig& con
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(o.dir)) {
     std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     if (e.is_regular_file() && (ext == ".stl" || ext == ".obj")) files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
   if (files.empty()) throw InputError("--dir", "", "'" + o.dir + "' holds no .stl or .obj file");
-  for (const fs::path& f : files) legs.push_back({f.stem().string(), "", f.string(), load_leg_mesh(f.string(), mo)});
+  for (const fs::path& f : files)
+    legs.push_back({f.stem().string(), "", f.string(), load_leg_mesh(f.string(), mo)});
   return legs;
 }
 
 // Horizontal bars, one per leg in file order: τ̄ (dark) and τ̄·δ/5 (light) stacked, so the
 // bar's length is the fitness f = τ̄(1 + δ/5); the best leg's label in bold.
-std::string fitness_chart_svg(const nlohmann::json& rows, const std::string& title, const std::string& best) {
+std::string fitness_chart_svg(const nlohmann::json& rows, const std::string& title,
+                              const std::string& best) {
   const double left = 150, right = 70, top = 40, bar = 22, pitch = 32, width = 620;
   double f_max = 0.0;
   for (const auto& j : rows)
@@ -88,7 +95,10 @@ std::string fitness_chart_svg(const nlohmann::json& rows, const std::string& tit
   if (!(f_max > 0.0)) f_max = 1.0;
   // Axis to a round number: 1, 2 or 5 × 10^k ticks, about five of them.
   const double raw = f_max / 5.0, mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double tick = raw <= mag ? mag : raw <= 2 * mag ? 2 * mag : raw <= 5 * mag ? 5 * mag : 10 * mag;
+  const double tick = raw <= mag       ? mag
+                      : raw <= 2 * mag ? 2 * mag
+                      : raw <= 5 * mag ? 5 * mag
+                                       : 10 * mag;
   const double axis_max = tick * std::ceil(f_max / tick - 1e-9);
   const double plot = width - left - right;
   const double height = top + pitch * static_cast<double>(rows.size()) + 50;
@@ -100,23 +110,29 @@ std::string fitness_chart_svg(const nlohmann::json& rows, const std::string& tit
   };
   auto esc = [](const std::string& t) {
     std::string o;
-    for (char c : t) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+    for (char c : t)
+      o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
     return o;
   };
   std::ostringstream s;
-  s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" "
-    << "width=\"" << n(width) << "\" height=\"" << n(height) << "\" viewBox=\"0 0 " << n(width) << " " << n(height)
-    << "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">\n<title>" << esc(title) << "</title>\n"
-    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"" << n(width / 2) << "\" y=\"20\" "
+  s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
+       "version=\"1.1\" "
+    << "width=\"" << n(width) << "\" height=\"" << n(height) << "\" viewBox=\"0 0 " << n(width)
+    << " " << n(height)
+    << "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"12\">\n<title>" << esc(title)
+    << "</title>\n"
+    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"" << n(width / 2)
+    << "\" y=\"20\" "
     << "text-anchor=\"middle\" font-size=\"14\">" << esc(title) << "</text>\n";
   const double y_axis = top + pitch * static_cast<double>(rows.size());
   for (double t = 0.0; t <= axis_max + 1e-9 * axis_max; t += tick) {
-    s << "<line x1=\"" << n(x_of(t)) << "\" y1=\"" << n(top - 4) << "\" x2=\"" << n(x_of(t)) << "\" y2=\"" << n(y_axis)
-      << "\" stroke=\"#ddd\"/>\n<text x=\"" << n(x_of(t)) << "\" y=\"" << n(y_axis + 16) << "\" text-anchor=\"middle\">"
-      << n(t, "%g") << "</text>\n";
+    s << "<line x1=\"" << n(x_of(t)) << "\" y1=\"" << n(top - 4) << "\" x2=\"" << n(x_of(t))
+      << "\" y2=\"" << n(y_axis) << "\" stroke=\"#ddd\"/>\n<text x=\"" << n(x_of(t)) << "\" y=\""
+      << n(y_axis + 16) << "\" text-anchor=\"middle\">" << n(t, "%g") << "</text>\n";
   }
   s << "<text x=\"" << n(left + plot / 2) << "\" y=\"" << n(y_axis + 34)
-    << "\" text-anchor=\"middle\">fitness f = τ̄ (1 + δ/5), lower is better; dark: τ̄ (N·m), light: τ̄·δ/5</text>\n";
+    << "\" text-anchor=\"middle\">fitness f = τ̄ (1 + δ/5), lower is better; dark: τ̄ (N·m), light: "
+       "τ̄·δ/5</text>\n";
   double y = top;
   for (const auto& j : rows) {
     const std::string leg = j["leg"].get<std::string>();
@@ -124,26 +140,29 @@ std::string fitness_chart_svg(const nlohmann::json& rows, const std::string& tit
       << (leg == best ? " font-weight=\"bold\"" : "") << ">" << esc(leg) << "</text>\n";
     if (j["status"] == "ok") {
       const double tau = j["torque_mean_nm"].get<double>(), f = j["fitness"].get<double>();
-      s << "<rect x=\"" << n(left) << "\" y=\"" << n(y) << "\" width=\"" << n(x_of(tau) - left) << "\" height=\"" << n(bar)
-        << "\" fill=\"#3b6ea5\"/>\n<rect x=\"" << n(x_of(tau)) << "\" y=\"" << n(y) << "\" width=\"" << n(x_of(f) - x_of(tau))
-        << "\" height=\"" << n(bar) << "\" fill=\"#9fc0e0\"/>\n<text x=\"" << n(x_of(f) + 5) << "\" y=\"" << n(y + bar * 0.7)
+      s << "<rect x=\"" << n(left) << "\" y=\"" << n(y) << "\" width=\"" << n(x_of(tau) - left)
+        << "\" height=\"" << n(bar) << "\" fill=\"#3b6ea5\"/>\n<rect x=\"" << n(x_of(tau))
+        << "\" y=\"" << n(y) << "\" width=\"" << n(x_of(f) - x_of(tau)) << "\" height=\"" << n(bar)
+        << "\" fill=\"#9fc0e0\"/>\n<text x=\"" << n(x_of(f) + 5) << "\" y=\"" << n(y + bar * 0.7)
         << "\">" << n(f, "%.3f") << "</text>\n";
     } else {
-      s << "<text x=\"" << n(left + 5) << "\" y=\"" << n(y + bar * 0.7) << "\" fill=\"#a33\">rejected: "
-        << esc(j["reject_kind"].get<std::string>()) << "</text>\n";
+      s << "<text x=\"" << n(left + 5) << "\" y=\"" << n(y + bar * 0.7)
+        << "\" fill=\"#a33\">rejected: " << esc(j["reject_kind"].get<std::string>()) << "</text>\n";
     }
     y += pitch;
   }
-  s << "<line x1=\"" << n(left) << "\" y1=\"" << n(top - 4) << "\" x2=\"" << n(left) << "\" y2=\"" << n(y_axis)
-    << "\" stroke=\"#444\"/>\n</svg>\n";
+  s << "<line x1=\"" << n(left) << "\" y1=\"" << n(top - 4) << "\" x2=\"" << n(left) << "\" y2=\""
+    << n(y_axis) << "\" stroke=\"#444\"/>\n</svg>\n";
   return s.str();
 }
 
 void run_baseline(const BaselineOptions& o) {
   if (!o.write_stl.empty()) {
     if (!o.env.empty() || !o.dir.empty() || !o.out.empty())
-      throw InputError("--write-stl", "", "is used alone (it writes the stock STL files and evaluates nothing)");
-    if (!fs::is_directory(o.write_stl)) throw InputError("--write-stl", "", "'" + o.write_stl + "' is not a folder");
+      throw InputError("--write-stl", "",
+                       "is used alone (it writes the stock STL files and evaluates nothing)");
+    if (!fs::is_directory(o.write_stl))
+      throw InputError("--write-stl", "", "'" + o.write_stl + "' is not a folder");
     const auto legs = stock_legs();
     std::ostringstream s;
     for (const StockLeg& leg : legs) {
@@ -156,8 +175,10 @@ void run_baseline(const BaselineOptions& o) {
   }
   if (!o.write_svg.empty()) {
     if (!o.env.empty() || !o.out.empty() || !o.svg.empty())
-      throw InputError("--write-svg", "", "is used alone or with --dir (it draws the legs and evaluates nothing)");
-    if (!fs::is_directory(o.write_svg)) throw InputError("--write-svg", "", "'" + o.write_svg + "' is not a folder");
+      throw InputError("--write-svg", "",
+                       "is used alone or with --dir (it draws the legs and evaluates nothing)");
+    if (!fs::is_directory(o.write_svg))
+      throw InputError("--write-svg", "", "'" + o.write_svg + "' is not a folder");
     const std::vector<Leg> legs = read_legs(o, EvaluationConfig{});
     std::vector<std::pair<fs::path, std::string>> files;
     for (const Leg& leg : legs) {
@@ -174,6 +195,39 @@ void run_baseline(const BaselineOptions& o) {
     print(s.str());
     return;
   }
+  if (!o.from.empty()) {
+    // Chart a stored result (`--out` of an earlier run) without evaluating anything.
+    if (o.svg.empty() || !o.env.empty() || !o.out.empty())
+      throw InputError("--from", "",
+                       "is used with --svg only (it charts a stored result and evaluates nothing)");
+    nlohmann::json in;
+    try {
+      in = nlohmann::json::parse(read_text_file(o.from));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(o.from, "", std::string("not JSON: ") + e.what());
+    }
+    if (!in.contains("environment") || !in["environment"].is_string() || !in.contains("legs") ||
+        !in["legs"].is_array())
+      throw InputError(o.from, "legs",
+                       "not a `tarsus baseline --out` file (needs 'environment' and 'legs')");
+    for (const auto& j : in["legs"])
+      if (!j.contains("leg") || !j.contains("status") ||
+          (j["status"] == "ok" && (!j.contains("fitness") || !j["fitness"].is_number() ||
+                                   !j.contains("torque_mean_nm"))) ||
+          (j["status"] != "ok" && !j.contains("reject_kind")))
+        throw InputError(o.from, "legs",
+                         "entry " + j.dump() + " lacks leg, status, fitness or torque_mean_nm");
+    const std::string material = in.value("material", "");
+    const std::string best =
+        in.contains("best") && in["best"].is_string() ? in["best"].get<std::string>() : "";
+    write_file_atomic(o.svg,
+                      fitness_chart_svg(in["legs"],
+                                        "Stock legs in " + in["environment"].get<std::string>() +
+                                            (material.empty() ? "" : " (" + material + ")"),
+                                        best));
+    print("wrote " + o.svg + "\n");
+    return;
+  }
   if (o.env.empty()) throw InputError("--env", "", "required (soil, gravel, fluid as built)");
   // Everything read and checked before the first evaluation.
   EvaluationConfig config;
@@ -183,10 +237,12 @@ void run_baseline(const BaselineOptions& o) {
   env_options.material_source = "--soil";
   std::unique_ptr<Environment> env = make_environment(o.env, env_options);
   if (!o.no_fea) config.fea_loads = load_stored_fea_loads(o.env, o.soil).loads;  // as evaluate
-  for (const auto& [flag, file] : {std::pair<const char*, std::string>{"--out", o.out}, {"--svg", o.svg}}) {
+  for (const auto& [flag, file] :
+       {std::pair<const char*, std::string>{"--out", o.out}, {"--svg", o.svg}}) {
     if (file.empty()) continue;
     const fs::path parent = fs::absolute(fs::path(file)).parent_path();
-    if (!fs::is_directory(parent)) throw InputError(flag, "path", "folder '" + parent.string() + "' does not exist");
+    if (!fs::is_directory(parent))
+      throw InputError(flag, "path", "folder '" + parent.string() + "' does not exist");
   }
   const std::vector<Leg> legs = read_legs(o, config);
 
@@ -194,7 +250,8 @@ void run_baseline(const BaselineOptions& o) {
   std::string best;
   double best_fitness = std::numeric_limits<double>::infinity();
   for (const Leg& leg : legs) {
-    for (const std::string& w : leg.mesh.warnings) std::fprintf(stderr, "warning: %s: %s\n", leg.file.c_str(), w.c_str());
+    for (const std::string& w : leg.mesh.warnings)
+      std::fprintf(stderr, "warning: %s: %s\n", leg.file.c_str(), w.c_str());
     const VoxelGrid grid = voxelize_mesh(leg.mesh.mesh, config.voxelize);
     const GenomeEvaluation ev = evaluate_leg_detailed(grid, &leg.mesh.mesh, config, *env);
     const EvaluationRecord& r = ev.record;
@@ -230,7 +287,8 @@ void run_baseline(const BaselineOptions& o) {
                         {"best_fitness", number_or_null(best_fitness)}};
   if (!o.out.empty()) write_file_atomic(o.out, out.dump(2) + "\n");
   if (!o.svg.empty()) {
-    const std::string title = "Stock legs in " + o.env + (o.soil.empty() ? "" : " (" + o.soil + ")");
+    const std::string title =
+        "Stock legs in " + o.env + (o.soil.empty() ? "" : " (" + o.soil + ")");
     write_file_atomic(o.svg, fitness_chart_svg(rows, title, best));
   }
   if (o.json) {
@@ -246,12 +304,14 @@ void run_baseline(const BaselineOptions& o) {
     char fitness[32] = "rejected";
     if (ok) std::snprintf(fitness, sizeof fitness, "%.5g", j["fitness"].get<double>());
     std::snprintf(line, sizeof line, "%-20s %9s %8.4f %11.4f %6.3f %8d %7.1f %10.1f\n",
-                  j["leg"].get<std::string>().c_str(), fitness,
-                  j["torque_mean_nm"].get<double>(), j["env_torque_mean_nm"].get<double>(),
-                  j["occupancy_percent"].get<double>(), j["voxel_count"].get<int>(),
-                  1e3 * j["tibia_mass_kg"].get<double>(), j["time_s"].get<double>());
+                  j["leg"].get<std::string>().c_str(), fitness, j["torque_mean_nm"].get<double>(),
+                  j["env_torque_mean_nm"].get<double>(), j["occupancy_percent"].get<double>(),
+                  j["voxel_count"].get<int>(), 1e3 * j["tibia_mass_kg"].get<double>(),
+                  j["time_s"].get<double>());
     s << line;
-    if (!ok) s << "    " << j["reject_kind"].get<std::string>() << ": " << j["reject_reason"].get<std::string>() << "\n";
+    if (!ok)
+      s << "    " << j["reject_kind"].get<std::string>() << ": "
+        << j["reject_reason"].get<std::string>() << "\n";
   }
   s << "best         " << (best.empty() ? std::string("none (all rejected)") : best) << "\n";
   if (!o.out.empty()) s << "wrote        " << o.out << "\n";
@@ -261,22 +321,32 @@ void run_baseline(const BaselineOptions& o) {
 
 void setup_baseline(CLI::App& app) {
   auto o = std::make_shared<BaselineOptions>();
-  CLI::App* sub = app.add_subcommand("baseline", "Evaluate the stock tibiae (baselines/) in one environment");
+  CLI::App* sub =
+      app.add_subcommand("baseline", "Evaluate the stock tibiae (baselines/) in one environment");
   sub->add_option("--env", o->env, "Environment (soil, gravel, fluid as built)");
-  sub->add_option("--soil", o->soil, "Material preset name or preset TOML file (default: the model's)")
+  sub->add_option("--soil", o->soil,
+                  "Material preset name or preset TOML file (default: the model's)")
       ->type_name("PRESET");
   sub->add_option("--robot", o->robot, "Robot leg TOML")->type_name("F.toml");
   sub->add_option("--gait", o->gait, "Gait TOML")->type_name("F.toml");
-  sub->add_option("--dir", o->dir, "Evaluate every .stl/.obj (mm, grid frame) in DIR instead of the stock legs")
+  sub->add_option("--dir", o->dir,
+                  "Evaluate every .stl/.obj (mm, grid frame) in DIR instead of the stock legs")
       ->type_name("DIR");
-  sub->add_option("--out", o->out, "Also write the JSON to F.json (input of `tarsus compare --baseline`)")
+  sub->add_option("--out", o->out,
+                  "Also write the JSON to F.json (input of `tarsus compare --baseline`)")
       ->type_name("F.json");
   sub->add_option("--write-stl", o->write_stl, "Write the stock legs as STL (mm) into DIR and stop")
       ->type_name("DIR");
-  sub->add_option("--svg", o->svg, "Also write a bar chart of the fitness (SVG) to F.svg")->type_name("F.svg");
-  sub->add_option("--write-svg", o->write_svg, "Draw each leg (front and side views, SVG) into DIR and stop")
+  sub->add_option("--from", o->from,
+                  "With --svg: chart this stored result (--out of an earlier run) instead")
+      ->type_name("F.json");
+  sub->add_option("--svg", o->svg, "Also write a bar chart of the fitness (SVG) to F.svg")
+      ->type_name("F.svg");
+  sub->add_option("--write-svg", o->write_svg,
+                  "Draw each leg (front and side views, SVG) into DIR and stop")
       ->type_name("DIR");
-  sub->add_flag("--no-fea", o->no_fea, "Skip the FEA screen (default: the environment's stored loads)");
+  sub->add_flag("--no-fea", o->no_fea,
+                "Skip the FEA screen (default: the environment's stored loads)");
   sub->add_flag("--json", o->json, "Print a JSON object");
   sub->callback([o] { run_baseline(*o); });
 }

@@ -3,8 +3,6 @@
 // bad input exits 2 with one line.
 #include <gtest/gtest.h>
 
-#include "cli_util.hpp"
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +10,8 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "cli_util.hpp"
 
 namespace {
 
@@ -47,11 +47,13 @@ TEST(BaselineCli, SoilEvaluatesEveryStockLeg) {
   EXPECT_TRUE(j.at("best").is_string());
   EXPECT_EQ(nlohmann::json::parse(slurp(d / "soil.json")), j);
   // The same numbers as `evaluate --mesh baselines/<leg>.stl`.
-  const Result e = run("evaluate --mesh '" + std::string(TARSUS_SOURCE_DIR) + "/baselines/square_rod.stl' --env soil --json");
+  const Result e = run("evaluate --mesh '" + std::string(TARSUS_SOURCE_DIR) +
+                       "/baselines/square_rod.stl' --env soil --json");
   ASSERT_EQ(e.exit_code, 0) << e.out;
   for (const auto& leg : j.at("legs")) {
     if (leg.at("leg") == "square_rod") {
-      EXPECT_DOUBLE_EQ(leg.at("fitness").get<double>(), nlohmann::json::parse(e.out).at("fitness").get<double>());
+      EXPECT_DOUBLE_EQ(leg.at("fitness").get<double>(),
+                       nlohmann::json::parse(e.out).at("fitness").get<double>());
     }
   }
 }
@@ -76,7 +78,8 @@ TEST(BaselineCli, DrawsTheLegsAndTheFitnessChart) {
     EXPECT_NE(svg.find("<polygon"), std::string::npos) << leg;
   }
   // The chart: one stacked pair of bars per leg, labelled with its fitness.
-  const Result e = run("baseline --env soil --no-fea --json --svg '" + (d / "soil.svg").string() + "'");
+  const Result e = run("baseline --env soil --no-fea --json --svg '" + (d / "soil.svg").string() +
+                       "' --out '" + (d / "soil.json").string() + "'");
   ASSERT_EQ(e.exit_code, 0) << e.out;
   const std::string chart = slurp(d / "soil.svg");
   EXPECT_NE(chart.find("<title>Stock legs in soil</title>"), std::string::npos);
@@ -85,6 +88,16 @@ TEST(BaselineCli, DrawsTheLegsAndTheFitnessChart) {
     std::snprintf(label, sizeof label, ">%.3f<", leg.at("fitness").get<double>());
     EXPECT_NE(chart.find(label), std::string::npos) << label;
   }
+  // The same chart from the stored result, without evaluating.
+  const Result f = run("baseline --from '" + (d / "soil.json").string() + "' --svg '" +
+                       (d / "again.svg").string() + "'");
+  ASSERT_EQ(f.exit_code, 0) << f.out;
+  EXPECT_EQ(slurp(d / "again.svg"), chart);
+  EXPECT_EQ(run("baseline --from '" + (d / "soil.svg").string() + "' --svg '" +
+                (d / "x.svg").string() + "'")
+                .exit_code,
+            2);
+  EXPECT_FALSE(fs::exists(d / "x.svg"));
   // --write-svg evaluates nothing, so it refuses --env.
   EXPECT_EQ(run("baseline --write-svg '" + d.string() + "' --env soil").exit_code, 2);
 }
@@ -94,7 +107,8 @@ TEST(BaselineCli, BadInputExitsTwoWithOneLine) {
   std::ofstream(d / "broken.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   for (const std::string& args :
        {std::string("--env nowhere"), std::string(""), "--env soil --dir '" + d.string() + "'",
-        "--env soil --dir '" + (d / "missing").string() + "'", "--write-stl '" + d.string() + "' --env soil",
+        "--env soil --dir '" + (d / "missing").string() + "'",
+        "--write-stl '" + d.string() + "' --env soil",
         "--env soil --svg '" + (d / "no" / "chart.svg").string() + "'"}) {
     const Result r = run("baseline " + args, true);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out;
