@@ -161,7 +161,9 @@ TEST(DemWorld, SameResultForOneAndTwoThreads) {
 TEST(DemWorld, SettledHeapFallsAsleepAndStateRoundTrips) {
   DemWorld w = make_heap(120, 0.3, 0.6, 5, true);
   const double dt = w.default_time_step_s();
-  for (int k = 0; k < int(1.0 / dt) && w.awake_count() > 0; ++k) w.step(dt);
+  // A grain creeping below the sleep speed while spinning can take ~1 s (seed and rounding
+  // dependent: 0.3–1.0 s over seeds 1–8); 2 s bounds it.
+  for (int k = 0; k < int(2.0 / dt) && w.awake_count() > 0; ++k) w.step(dt);
   EXPECT_EQ(w.awake_count(), 0u);
   std::stringstream ss;
   w.write_state(ss);

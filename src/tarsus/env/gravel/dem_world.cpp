@@ -10,6 +10,10 @@
 
 #include "tarsus/env/gravel/closest_point.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace tarsus::gravel {
 namespace {
 
@@ -55,7 +59,6 @@ int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
   quiet_steps_.push_back(0);
   wall_hist_.resize(wall_hist_.size() + kWalls * kHist, 0.0f);
   body_hist_.resize(body_hist_.size() + 3, 0.0f);
-  ex_.resize(ex_.size() + 6, 0.0);
   wall_touch_.push_back(1);
   r_max_ = std::max(r_max_, radius_m);
   r_min_ = std::min(r_min_, radius_m);
@@ -339,10 +342,7 @@ void DemWorld::build_neighbour_list() {
   row_count_.assign(col_start_.begin(), col_start_.end() - 1);
   for (int p = 0; p < npairs; ++p) col_pair_[row_count_[pair_j_[p]]++] = p;
 
-  touch_.assign(npairs, 1);  // forces unknown yet: the first pass clears what is open
-  pf_.assign(std::size_t(npairs) * 3, 0.0);
-  pti_.assign(std::size_t(npairs) * 3, 0.0);
-  ptj_.assign(std::size_t(npairs) * 3, 0.0);
+  touch_.assign(npairs, 1);  // unknown yet: the first pass clears the history of what is open
   list_valid_ = true;
   active_dirty_ = true;
   ++timers_.list_builds;
@@ -365,55 +365,101 @@ void DemWorld::rebuild_active_pairs() {
 
 // ---- forces -------------------------------------------------------------------------
 
+// One pair's contact (Hertz–Mindlin + EPSD2, hertz_mindlin.hpp): force on i, torques on i
+// and j. A pair that is apart returns false (its history is cleared once when it opens).
+[[gnu::always_inline]] inline bool DemWorld::pair_contact(int p, const ContactLaw& law, double dt, double f[3],
+                                   double ti[3], double tj[3]) {
+  const int i = pair_i_[p], j = pair_j_[p];
+  float* h = &hist_[std::size_t(p) * kHist];
+  const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
+  const double rs = r_[i] + r_[j];
+  const double d2 = dx * dx + dy * dy + dz * dz;
+  if (d2 >= rs * rs || d2 == 0.0) {
+    if (touch_[p]) {  // clear once when the contact opens
+      for (int c = 0; c < kHist; ++c) h[c] = 0.0f;
+      touch_[p] = 0;
+    }
+    return false;
+  }
+  touch_[p] = 1;
+  const double d = std::sqrt(d2);
+  const double n[3] = {dx / d, dy / d, dz / d};
+  const double delta = rs - d;
+  const double reff = r_[i] * r_[j] / rs;
+  const double meff = 1.0 / (inv_m_[i] + inv_m_[j]);
+  // Velocities predicted to the end of the step (v + ½dt·a with last step's a): the
+  // kick–drift velocity lags by dt/2, which under-damps (e too high by ~7 % at t_c/12).
+  const double vi[3] = {pvx_[i], pvy_[i], pvz_[i]}, vj[3] = {pvx_[j], pvy_[j], pvz_[j]};
+  const double wi[3] = {pwx_[i], pwy_[i], pwz_[i]}, wj[3] = {pwx_[j], pwy_[j], pwz_[j]};
+  const double wsum[3] = {r_[i] * wi[0] + r_[j] * wj[0], r_[i] * wi[1] + r_[j] * wj[1],
+                          r_[i] * wi[2] + r_[j] * wj[2]};
+  double wxn[3];
+  cross(wsum, n, wxn);
+  const double vr[3] = {vi[0] - vj[0] - wxn[0], vi[1] - vj[1] - wxn[1], vi[2] - vj[2] - wxn[2]};
+  double kn = 0.0;
+  const double fn = hertz_mindlin_force(law, reff, meff, delta, n, vr, h, dt, f, &kn);
+  double nxf[3];
+  cross(n, f, nxf);
+  const double wrel[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
+  double mr[3];
+  rolling_torque(law, reff, fn, kn, n, wrel, h + 3, dt, mr);
+  for (int c = 0; c < 3; ++c) {
+    ti[c] = -r_[i] * nxf[c] + mr[c];
+    tj[c] = -r_[j] * nxf[c] - mr[c];
+  }
+  return true;
+}
+
+bool DemWorld::parallel_loop(int items) const {
+#ifdef _OPENMP
+  return items >= set_.parallel_min_items && omp_get_max_threads() > 1;
+#else
+  (void)items;
+  return false;
+#endif
+}
+
+// Pair forces on top of the wall and body forces already in f, t (awake grains).
+// One thread: each contact adds its force to both grains at once, in pair order.
+// Several: each pair in contact writes its own slot (no shared writes), then every awake
+// grain gathers its transposed column and then its row, each in pair order, skipping pairs
+// apart: the same additions in the same order as the serial pass, so the result is
+// bit-identical for any thread count.
 void DemWorld::pair_forces(double dt) {
   const int na = int(active_pairs_.size());
   const ContactLaw law = pair_law_;
-#pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
+  if (!parallel_loop(na)) {
+    for (int k = 0; k < na; ++k) {
+      const int p = active_pairs_[k];
+      double f[3], ti[3], tj[3];
+      if (!pair_contact(p, law, dt, f, ti, tj)) continue;
+      const int i = pair_i_[p], j = pair_j_[p];
+      fx_[i] += f[0]; fy_[i] += f[1]; fz_[i] += f[2];
+      tx_[i] += ti[0]; ty_[i] += ti[1]; tz_[i] += ti[2];
+      fx_[j] -= f[0]; fy_[j] -= f[1]; fz_[j] -= f[2];
+      tx_[j] += tj[0]; ty_[j] += tj[1]; tz_[j] += tj[2];
+    }
+    return;
+  }
+  // Slots of the pairs in contact are written below; gather() reads only those (touch_).
+  const std::size_t np = pair_j_.size();
+  if (pf_.size() != 3 * np) {
+    pf_.resize(3 * np);
+    pti_.resize(3 * np);
+    ptj_.resize(3 * np);
+  }
+#pragma omp parallel for schedule(static)
   for (int k = 0; k < na; ++k) {
     const int p = active_pairs_[k];
-    const int i = pair_i_[p], j = pair_j_[p];
-    double* f = &pf_[3 * std::size_t(p)];
-    double* ti = &pti_[3 * std::size_t(p)];
-    double* tj = &ptj_[3 * std::size_t(p)];
-    float* h = &hist_[std::size_t(p) * kHist];
-    const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
-    const double rs = r_[i] + r_[j];
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    if (d2 >= rs * rs || d2 == 0.0) {
-      if (touch_[p]) {  // clear once when the contact opens
-        for (int c = 0; c < 3; ++c) { f[c] = 0.0; ti[c] = 0.0; tj[c] = 0.0; }
-        for (int c = 0; c < kHist; ++c) h[c] = 0.0f;
-        touch_[p] = 0;
-      }
-      continue;
-    }
-    touch_[p] = 1;
-    const double d = std::sqrt(d2);
-    const double n[3] = {dx / d, dy / d, dz / d};
-    const double delta = rs - d;
-    const double reff = r_[i] * r_[j] / rs;
-    const double meff = 1.0 / (inv_m_[i] + inv_m_[j]);
-    // Velocities predicted to the end of the step (v + ½dt·a with last step's a): the
-    // kick–drift velocity lags by dt/2, which under-damps (e too high by ~7 % at t_c/12).
-    const double vi[3] = {pvx_[i], pvy_[i], pvz_[i]}, vj[3] = {pvx_[j], pvy_[j], pvz_[j]};
-    const double wi[3] = {pwx_[i], pwy_[i], pwz_[i]}, wj[3] = {pwx_[j], pwy_[j], pwz_[j]};
-    const double wsum[3] = {r_[i] * wi[0] + r_[j] * wj[0], r_[i] * wi[1] + r_[j] * wj[1],
-                            r_[i] * wi[2] + r_[j] * wj[2]};
-    double wxn[3];
-    cross(wsum, n, wxn);
-    const double vr[3] = {vi[0] - vj[0] - wxn[0], vi[1] - vj[1] - wxn[1], vi[2] - vj[2] - wxn[2]};
-    double kn = 0.0;
-    const double fn = hertz_mindlin_force(law, reff, meff, delta, n, vr, h, dt, f, &kn);
-    double nxf[3];
-    cross(n, f, nxf);
-    const double wrel[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
-    double mr[3];
-    rolling_torque(law, reff, fn, kn, n, wrel, h + 3, dt, mr);
+    double f[3], ti[3], tj[3];
+    if (!pair_contact(p, law, dt, f, ti, tj)) continue;
     for (int c = 0; c < 3; ++c) {
-      ti[c] = -r_[i] * nxf[c] + mr[c];
-      tj[c] = -r_[j] * nxf[c] - mr[c];
+      pf_[3 * std::size_t(p) + c] = f[c];
+      pti_[3 * std::size_t(p) + c] = ti[c];
+      ptj_[3 * std::size_t(p) + c] = tj[c];
     }
   }
+  gather();
 }
 
 void DemWorld::wall_forces(double dt) {
@@ -423,14 +469,15 @@ void DemWorld::wall_forces(double dt) {
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
     const double r = r_[i];
-    double* e = &ex_[6 * std::size_t(i)];
-    for (int c = 0; c < 6; ++c) e[c] = 0.0;
+    double e[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     // Distance from each wall along its inward normal.
     const double dist[kWalls] = {z_[i] - box_.z_floor, x_[i] - box_.x_min, box_.x_max - x_[i],
                                  y_[i] - box_.y_min, box_.y_max - y_[i]};
     if (dist[0] >= r && dist[1] >= r && dist[2] >= r && dist[3] >= r && dist[4] >= r &&
-        !wall_touch_[i])
-      continue;  // the common case: far from every wall, history already clear
+        !wall_touch_[i]) {  // the common case: far from every wall, history already clear
+      fx_[i] = fy_[i] = fz_[i] = tx_[i] = ty_[i] = tz_[i] = 0.0;
+      continue;
+    }
     wall_touch_[i] = 0;
     const double vi[3] = {pvx_[i], pvy_[i], pvz_[i]};  // predicted, as in pair_forces
     const double wi[3] = {pwx_[i], pwy_[i], pwz_[i]};
@@ -461,6 +508,8 @@ void DemWorld::wall_forces(double dt) {
         e[3 + c] += -r * nxf[c] + mr[c];
       }
     }
+    fx_[i] = e[0]; fy_[i] = e[1]; fz_[i] = e[2];
+    tx_[i] = e[3]; ty_[i] = e[4]; tz_[i] = e[5];
   }
 }
 
@@ -542,8 +591,8 @@ void DemWorld::body_forces(double dt) {
       const Vec3 fv(f[0], f[1], f[2]);
       const Vec3 tp = (-r * nw).cross(fv);
       // Written by this particle only: no race.
-      double* e = &ex_[6 * std::size_t(i)];
-      for (int c = 0; c < 3; ++c) { e[c] += f[c]; e[3 + c] += tp[c]; }
+      fx_[i] += f[0]; fy_[i] += f[1]; fz_[i] += f[2];
+      tx_[i] += tp[0]; ty_[i] += tp[1]; tz_[i] += tp[2];
       const Vec3 tb = (qw - org).cross(-fv);
       for (int c = 0; c < 3; ++c) { out[c] -= f[c]; out[3 + c] += tb[c]; }
     }
@@ -559,24 +608,27 @@ void DemWorld::body_forces(double dt) {
   }
 }
 
+// f, t of every awake grain (walls and body already in) += its pair slots: the transposed
+// column first, then the row, each in pair order (= the order of the serial pass).
 void DemWorld::gather() {
   const int na = int(awake_list_.size());
 #pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
-    const double* e = &ex_[6 * std::size_t(i)];
-    double f[3] = {e[0], e[1], e[2]}, t[3] = {e[3], e[4], e[5]};
-    for (int p = row_start_[i]; p < row_start_[i + 1]; ++p) {
-      for (int c = 0; c < 3; ++c) {
-        f[c] += pf_[3 * std::size_t(p) + c];
-        t[c] += pti_[3 * std::size_t(p) + c];
-      }
-    }
+    double f[3] = {fx_[i], fy_[i], fz_[i]}, t[3] = {tx_[i], ty_[i], tz_[i]};
     for (int a = col_start_[i]; a < col_start_[i + 1]; ++a) {
       const int p = col_pair_[a];
+      if (!touch_[p]) continue;
       for (int c = 0; c < 3; ++c) {
         f[c] -= pf_[3 * std::size_t(p) + c];
         t[c] += ptj_[3 * std::size_t(p) + c];
+      }
+    }
+    for (int p = row_start_[i]; p < row_start_[i + 1]; ++p) {
+      if (!touch_[p]) continue;
+      for (int c = 0; c < 3; ++c) {
+        f[c] += pf_[3 * std::size_t(p) + c];
+        t[c] += pti_[3 * std::size_t(p) + c];
       }
     }
     fx_[i] = f[0]; fy_[i] = f[1]; fz_[i] = f[2];
@@ -584,20 +636,19 @@ void DemWorld::gather() {
   }
 }
 
-void DemWorld::compute_forces(double dt) {
+void DemWorld::compute_forces(double dt, bool predicted) {
   auto t0 = Clock::now();
   if (list_needs_rebuild()) build_neighbour_list();
   if (active_dirty_) rebuild_active_pairs();
   timers_.neighbours_s += since(t0);
   t0 = Clock::now();
-  predict_velocities(dt);
-  pair_forces(dt);
-  timers_.pairs_s += since(t0);
-  t0 = Clock::now();
-  wall_forces(dt);  // walls and body into ex_ (they read last step's f for prediction)
+  if (!predicted) predict_velocities(dt);
+  wall_forces(dt);  // walls, then body, set f and t of the awake grains
   body_forces(dt);
-  gather();         // f, t = ex_ + pairs
   timers_.walls_body_s += since(t0);
+  t0 = Clock::now();
+  pair_forces(dt);  // pairs add to them
+  timers_.pairs_s += since(t0);
   forces_valid_ = true;
 }
 
@@ -619,6 +670,8 @@ void DemWorld::predict_velocities(double dt) {
   }
 }
 
+// Half kick, drift, and the velocities predicted to the end of the step (as
+// predict_velocities, from the same half-kick increment, so the same bits).
 void DemWorld::kick_drift(double dt) {
   const int na = int(awake_list_.size());
   const double h = 0.5 * dt;
@@ -626,15 +679,19 @@ void DemWorld::kick_drift(double dt) {
 #pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
-    vx_[i] += h * (fx_[i] * inv_m_[i] + g.x());
-    vy_[i] += h * (fy_[i] * inv_m_[i] + g.y());
-    vz_[i] += h * (fz_[i] * inv_m_[i] + g.z());
-    wx_[i] += h * tx_[i] * inv_i_[i];
-    wy_[i] += h * ty_[i] * inv_i_[i];
-    wz_[i] += h * tz_[i] * inv_i_[i];
+    const double ax = h * (fx_[i] * inv_m_[i] + g.x());
+    const double ay = h * (fy_[i] * inv_m_[i] + g.y());
+    const double az = h * (fz_[i] * inv_m_[i] + g.z());
+    const double bx = h * tx_[i] * inv_i_[i];
+    const double by = h * ty_[i] * inv_i_[i];
+    const double bz = h * tz_[i] * inv_i_[i];
+    vx_[i] += ax; vy_[i] += ay; vz_[i] += az;
+    wx_[i] += bx; wy_[i] += by; wz_[i] += bz;
     x_[i] += dt * vx_[i];
     y_[i] += dt * vy_[i];
     z_[i] += dt * vz_[i];
+    pvx_[i] = vx_[i] + ax; pvy_[i] = vy_[i] + ay; pvz_[i] = vz_[i] + az;
+    pwx_[i] = wx_[i] + bx; pwy_[i] = wy_[i] + by; pwz_[i] = wz_[i] + bz;
   }
 }
 
@@ -702,9 +759,11 @@ void DemWorld::bookkeeping(double dt) {
   }
   if (changed == 0) return;
   for (int i = 0; i < n; ++i) {
-    if (awake_[i] && !awake_next_[i]) {
-      vx_[i] = vy_[i] = vz_[i] = wx_[i] = wy_[i] = wz_[i] = 0.0;
-      pvx_[i] = pvy_[i] = pvz_[i] = pwx_[i] = pwy_[i] = pwz_[i] = 0.0;
+    if (awake_[i] != awake_next_[i]) {  // asleep: at rest; woken: starts without force
+      if (awake_[i]) {
+        vx_[i] = vy_[i] = vz_[i] = wx_[i] = wy_[i] = wz_[i] = 0.0;
+        pvx_[i] = pvy_[i] = pvz_[i] = pwx_[i] = pwy_[i] = pwz_[i] = 0.0;
+      }
       fx_[i] = fy_[i] = fz_[i] = tx_[i] = ty_[i] = tz_[i] = 0.0;
     }
     awake_[i] = awake_next_[i];
@@ -713,11 +772,11 @@ void DemWorld::bookkeeping(double dt) {
 }
 
 void DemWorld::step(double dt) {
-  if (!forces_valid_) compute_forces(dt);
+  if (!forces_valid_) compute_forces(dt, false);
   auto t0 = Clock::now();
   kick_drift(dt);
   timers_.gather_integrate_s += since(t0);
-  compute_forces(dt);
+  compute_forces(dt, true);
   t0 = Clock::now();
   kick(dt);
   timers_.gather_integrate_s += since(t0);
@@ -818,7 +877,10 @@ std::uint64_t DemWorld::state_hash() const {
 }
 
 void DemWorld::wake_all() {
-  for (std::size_t i = 0; i < size(); ++i) awake_[i] = fixed_[i] ? 0 : 1;
+  for (std::size_t i = 0; i < size(); ++i) {
+    if (!awake_[i]) fx_[i] = fy_[i] = fz_[i] = tx_[i] = ty_[i] = tz_[i] = 0.0;
+    awake_[i] = fixed_[i] ? 0 : 1;
+  }
   std::fill(quiet_steps_.begin(), quiet_steps_.end(), 0);
   active_dirty_ = true;
   rebuild_active_pairs();
@@ -868,7 +930,6 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
   quiet_steps_.resize(w);
   wall_hist_.resize(w * kWalls * kHist);
   body_hist_.assign(3 * w, 0.0f);
-  ex_.assign(6 * w, 0.0);
   wall_touch_.assign(w, 1);
   r_max_ = 0.0; r_min_ = 1e30;
   for (double r : r_) { r_max_ = std::max(r_max_, r); r_min_ = std::min(r_min_, r); }
@@ -898,7 +959,6 @@ void DemWorld::sort_spatially() {
   permute(quiet_steps_, 1);
   permute(wall_hist_, kWalls * kHist);
   permute(body_hist_, 3);
-  permute(ex_, 6);
   std::fill(wall_touch_.begin(), wall_touch_.end(), char(1));
   old_row_start_.clear();
   clear_pairs();
@@ -985,7 +1045,6 @@ void DemWorld::read_state(std::istream& in) {
   awake_next_ = awake_;
   fixed_.assign(n, 0);
   body_hist_.assign(3 * n, 0.0f);
-  ex_.assign(6 * n, 0.0);
   wall_touch_.assign(n, 1);
   clear_pairs();
   // The loaded list seeds the history carry-over of the first build.

@@ -151,8 +151,11 @@ class DemWorld {
   void build_neighbour_list();
   void rebuild_active_pairs();
   void kick_drift(double dt);
-  void compute_forces(double dt);
+  void compute_forces(double dt, bool predicted);
   void predict_velocities(double dt);
+  bool parallel_loop(int items) const;
+  bool pair_contact(int p, const ContactLaw& law, double dt, double f[3], double ti[3],
+                    double tj[3]);
   void pair_forces(double dt);
   void wall_forces(double dt);
   void body_forces(double dt);
@@ -175,7 +178,6 @@ class DemWorld {
   // Velocities predicted to the end of the step, v + ½dt·a (awake grains; sleepers: v = 0),
   // computed once per step for every contact kernel.
   std::vector<double> pvx_, pvy_, pvz_, pwx_, pwy_, pwz_;
-  std::vector<double> ex_;  // (n × 6) wall + body force and torque of this step
   std::vector<char> wall_touch_;  // (n) touched a wall last step (history to clear)
   std::vector<double> r_, inv_m_, inv_i_;
   std::vector<double> x0_, y0_, z0_;  // positions at the last list build
@@ -197,8 +199,9 @@ class DemWorld {
   std::vector<int> old_row_start_, old_pair_j_;
   std::vector<float> old_hist_;
   std::vector<int> row_count_;
-  std::vector<double> pf_, pti_, ptj_;  // (P × 3) force on i, torque on i, torque on j
-  std::vector<char> touch_;             // (P) in contact last time it was evaluated
+  // (P × 3) force on i, torque on i, torque on j: threaded pair pass only, valid where touch_
+  std::vector<double> pf_, pti_, ptj_;
+  std::vector<char> touch_;  // (P) in contact last time it was evaluated
   std::vector<int> active_pairs_;
   bool active_dirty_ = true;
 

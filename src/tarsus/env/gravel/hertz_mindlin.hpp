@@ -92,7 +92,7 @@ inline double hertz_elastic_energy(const ContactLaw& c, double r_eff, double del
 // (history, updated in place), dt the step. Writes the force on i into f.
 // Returns the normal force magnitude (≥ 0), which the rolling term needs.
 template <typename H>
-inline double hertz_mindlin_force(const ContactLaw& c, double r_eff, double m_eff, double delta,
+[[gnu::always_inline]] inline double hertz_mindlin_force(const ContactLaw& c, double r_eff, double m_eff, double delta,
                                   const double n[3], const double vr[3], H xi[3], double dt,
                                   double f[3], double* kn_out = nullptr) {
   const double sn = 2.0 * c.e_star_pa * std::sqrt(r_eff * delta);
