@@ -365,28 +365,50 @@ void DemWorld::rebuild_active_pairs() {
 
 // ---- forces -------------------------------------------------------------------------
 
-// One pair's contact (Hertz–Mindlin + EPSD2, hertz_mindlin.hpp): force on i, torques on i
-// and j. A pair that is apart returns false (its history is cleared once when it opens).
-[[gnu::always_inline]] inline bool DemWorld::pair_contact(int p, const ContactLaw& law, double dt, double f[3],
-                                   double ti[3], double tj[3]) {
+// The active pairs in contact, in pair order, into contact_pairs_ (returns how many);
+// touch_ is updated and the history of a contact that opened is cleared. Branch-free on
+// the common path, so the contact kernel that follows runs without mispredictions.
+int DemWorld::find_contacts() {
+  const int na = int(active_pairs_.size());
+  if (contact_pairs_.size() < active_pairs_.size()) contact_pairs_.resize(active_pairs_.size());
+  int* out = contact_pairs_.data();
+  int nc = 0;
+  for (int k = 0; k < na; ++k) {
+    const int p = active_pairs_[k];
+    const int i = pair_i_[p], j = pair_j_[p];
+    const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
+    const double rs = r_[i] + r_[j];
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    const bool in = (d2 < rs * rs) & (d2 != 0.0);
+    out[nc] = p;
+    nc += in;
+    if (touch_[p] & !in) {  // clear once when the contact opens
+      float* h = &hist_[std::size_t(p) * kHist];
+      for (int c = 0; c < kHist; ++c) h[c] = 0.0f;
+    }
+    touch_[p] = char(in);
+  }
+  return nc;
+}
+
+// One contact (Hertz–Mindlin + EPSD2, hertz_mindlin.hpp) of a pair found by
+// find_contacts(): force on i, torques on i and j.
+// kOneSize: every grain has the radius and mass of grain 0 (R*, m* are constants).
+template <bool kOneSize>
+[[gnu::always_inline]] inline void DemWorld::pair_contact(int p, const ContactLaw& law,
+                                                          double dt, double f[3], double ti[3],
+                                                          double tj[3]) {
   const int i = pair_i_[p], j = pair_j_[p];
   float* h = &hist_[std::size_t(p) * kHist];
   const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
   const double rs = r_[i] + r_[j];
   const double d2 = dx * dx + dy * dy + dz * dz;
-  if (d2 >= rs * rs || d2 == 0.0) {
-    if (touch_[p]) {  // clear once when the contact opens
-      for (int c = 0; c < kHist; ++c) h[c] = 0.0f;
-      touch_[p] = 0;
-    }
-    return false;
-  }
-  touch_[p] = 1;
   const double d = std::sqrt(d2);
-  const double n[3] = {dx / d, dy / d, dz / d};
+  const double inv_d = 1.0 / d;
+  const double n[3] = {dx * inv_d, dy * inv_d, dz * inv_d};
   const double delta = rs - d;
-  const double reff = r_[i] * r_[j] / rs;
-  const double meff = 1.0 / (inv_m_[i] + inv_m_[j]);
+  const double reff = kOneSize ? 0.5 * r_[0] : r_[i] * r_[j] / rs;
+  const double meff = kOneSize ? 0.5 / inv_m_[0] : 1.0 / (inv_m_[i] + inv_m_[j]);
   // Velocities predicted to the end of the step (v + ½dt·a with last step's a): the
   // kick–drift velocity lags by dt/2, which under-damps (e too high by ~7 % at t_c/12).
   const double vi[3] = {pvx_[i], pvy_[i], pvz_[i]}, vj[3] = {pvx_[j], pvy_[j], pvz_[j]};
@@ -407,7 +429,6 @@ void DemWorld::rebuild_active_pairs() {
     ti[c] = -r_[i] * nxf[c] + mr[c];
     tj[c] = -r_[j] * nxf[c] - mr[c];
   }
-  return true;
 }
 
 bool DemWorld::parallel_loop(int items) const {
@@ -426,13 +447,20 @@ bool DemWorld::parallel_loop(int items) const {
 // apart: the same additions in the same order as the serial pass, so the result is
 // bit-identical for any thread count.
 void DemWorld::pair_forces(double dt) {
-  const int na = int(active_pairs_.size());
+  if (r_min_ == r_max_) pair_forces<true>(dt);
+  else pair_forces<false>(dt);
+}
+
+template <bool kOneSize>
+void DemWorld::pair_forces(double dt) {
+  const int nc = find_contacts();
+  const int* cp = contact_pairs_.data();
   const ContactLaw law = pair_law_;
-  if (!parallel_loop(na)) {
-    for (int k = 0; k < na; ++k) {
-      const int p = active_pairs_[k];
+  if (!parallel_loop(nc)) {
+    for (int k = 0; k < nc; ++k) {
+      const int p = cp[k];
       double f[3], ti[3], tj[3];
-      if (!pair_contact(p, law, dt, f, ti, tj)) continue;
+      pair_contact<kOneSize>(p, law, dt, f, ti, tj);
       const int i = pair_i_[p], j = pair_j_[p];
       fx_[i] += f[0]; fy_[i] += f[1]; fz_[i] += f[2];
       tx_[i] += ti[0]; ty_[i] += ti[1]; tz_[i] += ti[2];
@@ -449,10 +477,10 @@ void DemWorld::pair_forces(double dt) {
     ptj_.resize(3 * np);
   }
 #pragma omp parallel for schedule(static)
-  for (int k = 0; k < na; ++k) {
-    const int p = active_pairs_[k];
+  for (int k = 0; k < nc; ++k) {
+    const int p = cp[k];
     double f[3], ti[3], tj[3];
-    if (!pair_contact(p, law, dt, f, ti, tj)) continue;
+    pair_contact<kOneSize>(p, law, dt, f, ti, tj);
     for (int c = 0; c < 3; ++c) {
       pf_[3 * std::size_t(p) + c] = f[c];
       pti_[3 * std::size_t(p) + c] = ti[c];

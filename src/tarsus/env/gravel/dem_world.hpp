@@ -154,8 +154,12 @@ class DemWorld {
   void compute_forces(double dt, bool predicted);
   void predict_velocities(double dt);
   bool parallel_loop(int items) const;
-  bool pair_contact(int p, const ContactLaw& law, double dt, double f[3], double ti[3],
+  int find_contacts();
+  template <bool kOneSize>
+  void pair_contact(int p, const ContactLaw& law, double dt, double f[3], double ti[3],
                     double tj[3]);
+  void pair_forces(double dt);
+  template <bool kOneSize>
   void pair_forces(double dt);
   void wall_forces(double dt);
   void body_forces(double dt);
@@ -203,6 +207,7 @@ class DemWorld {
   std::vector<double> pf_, pti_, ptj_;
   std::vector<char> touch_;  // (P) in contact last time it was evaluated
   std::vector<int> active_pairs_;
+  std::vector<int> contact_pairs_;  // active pairs in contact this step (scratch)
   bool active_dirty_ = true;
 
   // Body: mesh in its own frame and a static grid of triangle lists in that frame.
