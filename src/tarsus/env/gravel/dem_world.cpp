@@ -237,7 +237,8 @@ bool DemWorld::list_needs_rebuild() const {
 
 void DemWorld::build_neighbour_list() {
   const int n = int(size());
-  skin_ = set_.skin_m > 0.0 ? set_.skin_m : 0.4 * r_max_;
+  // Skin 0.4 d: fewer list builds in a stride than 0.2 d (the forces do not depend on it).
+  skin_ = set_.skin_m > 0.0 ? set_.skin_m : 0.8 * r_max_;
   cell_ = 2.0 * r_max_ + skin_;
   gx_ = std::max(1, int((box_.x_max - box_.x_min) / cell_));
   gy_ = std::max(1, int((box_.y_max - box_.y_min) / cell_));

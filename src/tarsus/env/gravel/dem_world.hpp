@@ -46,7 +46,7 @@ struct DemBox {
 };
 
 struct DemSettings {
-  double skin_m = 0.0;  // Verlet skin; 0 → 0.2 × largest diameter
+  double skin_m = 0.0;  // Verlet skin; 0 → 0.4 × largest diameter
   Vec3 gravity_mps2 = Vec3(0.0, 0.0, -9.81);
   bool sleep = false;             // freeze slow particles far from the body
   double sleep_speed_mps = 0.004;  // |v| and |ω|·r below this count as quiet
