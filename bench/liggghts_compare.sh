@@ -13,6 +13,7 @@ anchor=${2:-$here/../shared/anchors/liggghts-gravel-bed.in}
 exe=$(command -v liggghts || command -v lmp_serial || true)
 [[ -n $exe ]] || { echo "liggghts not found (scripts/install-deps.sh --bench)" >&2; exit 2; }
 [[ -x $build/bench/bench_gravel ]] || { echo "no $build/bench/bench_gravel" >&2; exit 2; }
+build=$(cd "$build" && pwd)  # absolute: the runs below happen in a scratch dir
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp "$anchor" "$work/in.bed"
