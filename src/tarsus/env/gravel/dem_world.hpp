@@ -46,7 +46,7 @@ struct DemBox {
 };
 
 struct DemSettings {
-  double skin_m = 0.0;  // Verlet skin; 0 → 0.2 × largest diameter
+  double skin_m = 0.0;  // Verlet skin; 0 → 0.4 × largest diameter
   Vec3 gravity_mps2 = Vec3(0.0, 0.0, -9.81);
   bool sleep = false;             // freeze slow particles far from the body
   double sleep_speed_mps = 0.004;  // |v| and |ω|·r below this count as quiet
@@ -153,8 +153,15 @@ class DemWorld {
   void build_neighbour_list();
   void rebuild_active_pairs();
   void kick_drift(double dt);
-  void compute_forces(double dt);
+  void compute_forces(double dt, bool predicted);
   void predict_velocities(double dt);
+  bool parallel_loop(int items) const;
+  int find_contacts();
+  template <bool kOneSize>
+  void pair_contact(int p, const ContactLaw& law, double dt, double f[3], double ti[3],
+                    double tj[3]);
+  void pair_forces(double dt);
+  template <bool kOneSize>
   void pair_forces(double dt);
   void wall_forces(double dt);
   void body_forces(double dt);
@@ -177,7 +184,6 @@ class DemWorld {
   // Velocities the contact kernels use: the half-step velocities (awake grains; sleepers:
   // v = 0), copied once per step (no extrapolation, see predict_velocities).
   std::vector<double> pvx_, pvy_, pvz_, pwx_, pwy_, pwz_;
-  std::vector<double> ex_;  // (n × 6) wall + body force and torque of this step
   std::vector<char> wall_touch_;  // (n) touched a wall last step (history to clear)
   std::vector<double> r_, inv_m_, inv_i_;
   std::vector<double> x0_, y0_, z0_;  // positions at the last list build
@@ -199,9 +205,11 @@ class DemWorld {
   std::vector<int> old_row_start_, old_pair_j_;
   std::vector<float> old_hist_;
   std::vector<int> row_count_;
-  std::vector<double> pf_, pti_, ptj_;  // (P × 3) force on i, torque on i, torque on j
-  std::vector<char> touch_;             // (P) in contact last time it was evaluated
+  // (P × 3) force on i, torque on i, torque on j: threaded pair pass only, valid where touch_
+  std::vector<double> pf_, pti_, ptj_;
+  std::vector<char> touch_;  // (P) in contact last time it was evaluated
   std::vector<int> active_pairs_;
+  std::vector<int> contact_pairs_;  // active pairs in contact this step (scratch)
   bool active_dirty_ = true;
 
   // Body: mesh in its own frame and a static grid of triangle lists in that frame.
