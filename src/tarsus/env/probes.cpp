@@ -126,7 +126,7 @@ PlateDragResult plate_drag(Environment& env, const PlateDragOptions& o) {
       v.x() = o.speed_mps;
     }
     st.pose = Eigen::Isometry3d::Identity();
-    st.pose.translation() = Vec3(x, 0.0, z + h.z());
+    st.pose.translation() = Vec3(x, o.offset_y_m, z + h.z());
     st.linear_velocity_mps = v;
     const StepStatus ok = env.step(st, o.dt_s, w);
     if (!ok.ok) throw std::runtime_error("plate drag probe: " + ok.reason);
@@ -134,6 +134,7 @@ PlateDragResult plate_drag(Environment& env, const PlateDragOptions& o) {
       r.mean_drag_n += -w.force_n.x();
       r.mean_lift_n += w.force_n.z();
       r.peak_drag_n = std::max(r.peak_drag_n, -w.force_n.x());
+      r.window_drag_n.push_back(-w.force_n.x());
       ++n_window;
     }
     ++r.steps;

@@ -58,6 +58,7 @@ struct PlateDragOptions {
   double distance_m = 0.10;    // drag distance, centred on the origin
   double insert_speed_mps = 0.05;  // the plate is first pushed down to depth at this speed
   double dt_s = 1e-3;
+  double offset_y_m = 0.0;     // lateral lane of the plate (another realisation of the bed)
 };
 
 struct PlateDragResult {
@@ -65,6 +66,7 @@ struct PlateDragResult {
   double mean_lift_n = 0.0;      // mean F_z over the same window
   double peak_drag_n = 0.0;
   int steps = 0;
+  std::vector<double> window_drag_n;  // −F_x per control step over the averaging window
 };
 
 PlateDragResult plate_drag(Environment& env, const PlateDragOptions& opts = {});

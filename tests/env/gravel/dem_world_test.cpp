@@ -240,5 +240,54 @@ TEST(DemWorld, ContactHistorySurvivesListRebuilds) {
   EXPECT_EQ(h[0], h[2]);
 }
 
+// Sleeping, force test: a grain asleep on the floor, then an awake grain placed on it with
+// an overlap whose elastic force is 40 times its own weight (a leg's stress arriving
+// through the packing) wakes it when wake_force_factor is on, and only then; a light
+// press (1.5× the at-rest load m·g·(1 + h/d)) does not. The speed test is switched off
+// (wake_speed huge) so that only the force can wake it.
+bool pressed_sleeper_wakes(double wake_force_factor, double press_over_weight) {
+  DemSettings s;
+  s.sleep = true;
+  s.wake_speed_mps = 1e3;
+  s.wake_force_factor = wake_force_factor;
+  s.bookkeeping_interval_s = 0.0;  // every step: the test reads the press before it relaxes
+  DemWorld w(DemMaterial{}, DemBox{-0.05, 0.05, -0.05, 0.05, 0.0, 0.1}, s);
+  const double r = 0.004;
+  w.add_particle(Vec3(0, 0, r - 2.08e-6), r);  // at its resting overlap
+  const double dt = w.default_time_step_s();
+  for (int k = 0; k < int(0.1 / dt) && w.awake(0); ++k) w.step(dt);
+  if (w.awake(0)) return true;  // never slept: the test would mean nothing
+  const double f = press_over_weight * w.mass(0) * 9.81;
+  const double rstar = 0.5 * r;
+  const double delta = std::pow(f / (4.0 / 3.0 * w.pair_law().e_star_pa * std::sqrt(rstar)), 2.0 / 3.0);
+  w.add_particle(w.position(0) + Vec3(0, 0, 2 * r - delta), r);
+  w.step(dt);
+  return w.awake(0);
+}
+
+TEST(DemWorld, PressedSleeperWakesOnlyUnderTheForceTest) {
+  EXPECT_TRUE(pressed_sleeper_wakes(5.0, 40.0));
+  EXPECT_FALSE(pressed_sleeper_wakes(0.0, 40.0));
+  // The at-rest load 1.5 diameters down is m·g·2.5; 1.5× that stays below the factor 5.
+  EXPECT_FALSE(pressed_sleeper_wakes(5.0, 1.5 * 2.5));
+}
+
+// The sleep bookkeeping runs on simulated time: a resting grain falls asleep after
+// sleep_time_s (within one bookkeeping interval) at the default step and at half of it.
+TEST(DemWorld, SleepTimingDoesNotDependOnTheStep) {
+  for (double f : {1.0, 0.5}) {
+    DemSettings s;
+    s.sleep = true;
+    DemWorld w(DemMaterial{}, DemBox{-0.05, 0.05, -0.05, 0.05, 0.0, 0.1}, s);
+    const double r = 0.004;
+    w.add_particle(Vec3(0, 0, r - 2.08e-6), r);
+    const double dt = f * w.default_time_step_s();
+    double t = 0.0;
+    while (w.awake(0) && t < 0.1) { w.step(dt); t += dt; }
+    EXPECT_GE(t, s.sleep_time_s) << "step factor " << f;
+    EXPECT_LE(t, s.sleep_time_s + 2.0 * s.bookkeeping_interval_s) << "step factor " << f;
+  }
+}
+
 }  // namespace
 }  // namespace tarsus::gravel

@@ -56,7 +56,7 @@ int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
   awake_.push_back(1);
   awake_next_.push_back(1);
   fixed_.push_back(0);
-  quiet_steps_.push_back(0);
+  quiet_s_.push_back(0.0f);
   wall_hist_.resize(wall_hist_.size() + kWalls * kHist, 0.0f);
   body_hist_.resize(body_hist_.size() + 3, 0.0f);
   wall_touch_.push_back(1);
@@ -744,15 +744,15 @@ void DemWorld::kick(double dt) {
   }
 }
 
-// Sleep/wake every bookkeeping_interval steps. Costs O(awake + active pairs) plus one cheap
-// box test per sleeper when a body is present: a sleeper can only be woken by an awake
-// grain it touches (an active pair) or by the body's box coming near.
-void DemWorld::bookkeeping(double dt) {
+// Sleep/wake every bookkeeping_interval_s of simulated time (elapsed_s since the last
+// update). Costs O(awake + active pairs) plus one cheap box test per sleeper when a body is
+// present: a sleeper can only be woken by an awake grain it touches (an active pair) or by
+// the body's box coming near.
+void DemWorld::bookkeeping(double elapsed_s) {
   const int n = int(size());
-  const int interval = std::max(1, set_.bookkeeping_interval);
   const double vs2 = set_.sleep_speed_mps * set_.sleep_speed_mps;
   const double vw2 = set_.wake_speed_mps * set_.wake_speed_mps;
-  const int quiet_needed = int(std::ceil(set_.sleep_time_s / dt));
+  const float quiet_needed = float(set_.sleep_time_s);
   std::copy(awake_.begin(), awake_.end(), awake_next_.begin());
   // Awake grains: quiet long enough and away from the body → asleep.
   const int na = int(awake_list_.size());
@@ -762,23 +762,40 @@ void DemWorld::bookkeeping(double dt) {
     const int i = awake_list_[k];
     const double v2 = vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i];
     const double w2 = (wx_[i] * wx_[i] + wy_[i] * wy_[i] + wz_[i] * wz_[i]) * r_[i] * r_[i];
-    if (v2 < vs2 && w2 < vs2) quiet_steps_[i] += interval;
-    else quiet_steps_[i] = 0;
-    if (quiet_steps_[i] >= quiet_needed && !near_body(i)) { awake_next_[i] = 0; ++changed; }
+    if (v2 < vs2 && w2 < vs2) quiet_s_[i] += float(elapsed_s);
+    else quiet_s_[i] = 0.0f;
+    if (quiet_s_[i] >= quiet_needed && !near_body(i)) { awake_next_[i] = 0; ++changed; }
   }
-  // Sleepers touched by an awake grain faster than wake_speed wake (flags only: the
-  // result does not depend on the order, serial pass over the active pairs).
+  // The force test needs the top of the bed (the at-rest load grows with depth).
+  const double g = set_.gravity_mps2.norm();
+  double z_top = -1e30;
+  if (set_.wake_force_factor > 0.0)
+    for (int i = 0; i < n; ++i) z_top = std::max(z_top, z_[i] + r_[i]);
+  // Sleepers touched by an awake grain faster than wake_speed, or pressed by one harder than
+  // the force test allows, wake (flags only: the result does not depend on the order,
+  // serial pass over the active pairs).
   for (const int p : active_pairs_) {
     const int i = pair_i_[p], j = pair_j_[p];
     if (awake_[i] == awake_[j]) continue;
     const int a = awake_[i] ? i : j, sl = awake_[i] ? j : i;
     if (fixed_[sl] || awake_next_[sl]) continue;
-    if (vx_[a] * vx_[a] + vy_[a] * vy_[a] + vz_[a] * vz_[a] <= vw2) continue;
+    const bool fast = vx_[a] * vx_[a] + vy_[a] * vy_[a] + vz_[a] * vz_[a] > vw2;
+    if (!fast && !(set_.wake_force_factor > 0.0)) continue;
     const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
     const double rs = r_[i] + r_[j];
-    if (dx * dx + dy * dy + dz * dz >= rs * rs) continue;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    if (d2 >= rs * rs) continue;
+    if (!fast) {
+      const double delta = rs - std::sqrt(d2);
+      const double rstar = r_[i] * r_[j] / rs;
+      const double f_el = 4.0 / 3.0 * pair_law_.e_star_pa * std::sqrt(rstar) * delta *
+                          std::sqrt(delta);
+      const double depth = std::max(0.0, z_top - z_[sl]);
+      const double f_rest = g / inv_m_[sl] * (1.0 + depth / (2.0 * r_[sl]));
+      if (f_el <= set_.wake_force_factor * f_rest) continue;
+    }
     awake_next_[sl] = 1;
-    quiet_steps_[sl] = 0;
+    quiet_s_[sl] = 0.0f;
     ++changed;
   }
   // Sleepers near the body wake.
@@ -786,7 +803,7 @@ void DemWorld::bookkeeping(double dt) {
     for (int i = 0; i < n; ++i) {
       if (awake_[i] || awake_next_[i] || fixed_[i] || !near_body(i)) continue;
       awake_next_[i] = 1;
-      quiet_steps_[i] = 0;
+      quiet_s_[i] = 0.0f;
       ++changed;
     }
   }
@@ -824,9 +841,12 @@ void DemWorld::step(double dt) {
     update_body_bounds();
   }
   ++timers_.steps;
-  if (set_.sleep && timers_.steps % std::max(1, set_.bookkeeping_interval) == 0 && list_valid_) {
+  since_bookkeeping_s_ += dt;
+  if (set_.sleep && list_valid_ &&
+      since_bookkeeping_s_ >= set_.bookkeeping_interval_s * (1.0 - 1e-9)) {
     t0 = Clock::now();
-    bookkeeping(dt);
+    bookkeeping(since_bookkeeping_s_);
+    since_bookkeeping_s_ = 0.0;
     if (active_dirty_) rebuild_active_pairs();
     timers_.bookkeeping_s += since(t0);
   }
@@ -914,7 +934,7 @@ void DemWorld::wake_all() {
     if (!awake_[i]) fx_[i] = fy_[i] = fz_[i] = tx_[i] = ty_[i] = tz_[i] = 0.0;
     awake_[i] = fixed_[i] ? 0 : 1;
   }
-  std::fill(quiet_steps_.begin(), quiet_steps_.end(), 0);
+  std::fill(quiet_s_.begin(), quiet_s_.end(), 0.0f);
   active_dirty_ = true;
   rebuild_active_pairs();
 }
@@ -948,7 +968,7 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
       (*a)[w] = (*a)[i];
     awake_[w] = awake_[i];
     fixed_[w] = fixed_[i];
-    quiet_steps_[w] = quiet_steps_[i];
+    quiet_s_[w] = quiet_s_[i];
     for (int c = 0; c < kWalls * kHist; ++c)
       wall_hist_[w * kWalls * kHist + c] = wall_hist_[i * kWalls * kHist + c];
     ++w;
@@ -960,7 +980,7 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
   awake_.resize(w);
   fixed_.resize(w);
   awake_next_ = awake_;
-  quiet_steps_.resize(w);
+  quiet_s_.resize(w);
   wall_hist_.resize(w * kWalls * kHist);
   body_hist_.assign(3 * w, 0.0f);
   wall_touch_.assign(w, 1);
@@ -989,7 +1009,7 @@ void DemWorld::sort_spatially() {
     permute(*a, 1);
   permute(awake_, 1);
   permute(fixed_, 1);
-  permute(quiet_steps_, 1);
+  permute(quiet_s_, 1);
   permute(wall_hist_, kWalls * kHist);
   permute(body_hist_, 3);
   std::fill(wall_touch_.begin(), wall_touch_.end(), char(1));
@@ -1022,7 +1042,7 @@ void DemWorld::write_state(std::ostream& out) const {
   out.write(reinterpret_cast<const char*>(&n), sizeof n);
   for (const auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &r_}) put(out, *a);
   put(out, awake_);
-  put(out, quiet_steps_);
+  put(out, quiet_s_);
   put(out, wall_hist_);
   const double boxv[6] = {box_.x_min, box_.x_max, box_.y_min, box_.y_max, box_.z_floor,
                           box_.z_ceiling};
@@ -1041,7 +1061,7 @@ void DemWorld::read_state(std::istream& in) {
   if (!in || n > (1u << 26)) throw std::runtime_error("gravel state: bad particle count");
   for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &r_}) get(in, *a, n);
   get(in, awake_, n);
-  get(in, quiet_steps_, n);
+  get(in, quiet_s_, n);
   get(in, wall_hist_, n * kWalls * kHist);
   double boxv[6];
   in.read(reinterpret_cast<char*>(boxv), sizeof boxv);

@@ -53,7 +53,14 @@ struct DemSettings {
   double sleep_time_s = 0.02;     // quiet this long → asleep
   double wake_speed_mps = 0.008;  // an awake neighbour this fast wakes a sleeper it touches
   double wake_margin_m = 0.0;     // body box margin that keeps particles awake; 0 → 1.5 d_max
-  int bookkeeping_interval = 10;  // steps between sleep/wake updates
+  // A sleeper also wakes when an awake grain presses on it harder than wake_force_factor
+  // times the at-rest load of a contact at its depth, m·g·(1 + h/d) (h below the top of
+  // the bed): the stress of a leg arriving through the packing, not only its motion.
+  // 0 disables the test.
+  double wake_force_factor = 0.0;
+  // Simulated time between sleep/wake updates (a time, so that halving the step does not
+  // change how the sleeping behaves; 10 steps of gravel-8mm's default step).
+  double bookkeeping_interval_s = 1.8e-4;
   int parallel_min_items = 2048;  // loops shorter than this run on one thread
 };
 
@@ -167,7 +174,7 @@ class DemWorld {
   void body_forces(double dt);
   void gather();
   void kick(double dt);
-  void bookkeeping(double dt);
+  void bookkeeping(double elapsed_s);
   bool near_body(std::size_t i) const;
   void update_body_bounds();
   void cell_of(double x, double y, double z, int& cx, int& cy, int& cz) const;
@@ -188,7 +195,8 @@ class DemWorld {
   std::vector<double> r_, inv_m_, inv_i_;
   std::vector<double> x0_, y0_, z0_;  // positions at the last list build
   std::vector<char> awake_, awake_next_, fixed_;
-  std::vector<int> quiet_steps_;
+  std::vector<float> quiet_s_;  // time each grain has been quiet (s)
+  double since_bookkeeping_s_ = 0.0;
   std::vector<int> awake_list_;
   std::vector<float> wall_hist_;  // (n × 5 walls × 6): tangential spring, rolling torque
   bool forces_valid_ = false;

@@ -23,8 +23,9 @@ struct BedSpec {
 };
 
 // 2: random-cloud pour; 3: settled with the half-step contact velocities at t_c/24
-// (beds settled by the unstable earlier scheme are not reused).
-inline constexpr std::uint32_t kBedFormatVersion = 3;
+// (beds settled by the unstable earlier scheme are not reused); 4: sleep bookkeeping by
+// simulated time (quiet time stored in seconds).
+inline constexpr std::uint32_t kBedFormatVersion = 4;
 
 // FNV-1a 64 of the spec's canonical text and the format version.
 std::uint64_t bed_hash(const BedSpec& spec);
