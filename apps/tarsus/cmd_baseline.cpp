@@ -249,7 +249,10 @@ void run_baseline(const BaselineOptions& o) {
   nlohmann::json rows = nlohmann::json::array();
   std::string best;
   double best_fitness = std::numeric_limits<double>::infinity();
-  for (const Leg& leg : legs) {
+  for (std::size_t li = 0; li < legs.size(); ++li) {
+    const Leg& leg = legs[li];
+    // Progress on stderr (a water stride takes minutes): which leg, then its result.
+    std::fprintf(stderr, "baseline: %zu/%zu %s ...\n", li + 1, legs.size(), leg.name.c_str());
     for (const std::string& w : leg.mesh.warnings)
       std::fprintf(stderr, "warning: %s: %s\n", leg.file.c_str(), w.c_str());
     const VoxelGrid grid = voxelize_mesh(leg.mesh.mesh, config.voxelize);
@@ -277,6 +280,11 @@ void run_baseline(const BaselineOptions& o) {
       best_fitness = r.fitness;
       best = leg.name;
     }
+    std::fprintf(stderr, "baseline: %zu/%zu %s %s in %.1f s\n", li + 1, legs.size(),
+                 leg.name.c_str(),
+                 r.ok() ? ("fitness " + std::to_string(r.fitness)).c_str()
+                        : ("rejected (" + r.reject_kind + ")").c_str(),
+                 r.time_shape_s + r.time_fea_s + r.time_sim_s);
     rows.push_back(std::move(j));
   }
   nlohmann::json out = {{"environment", o.env},
