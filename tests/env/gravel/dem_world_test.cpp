@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "tarsus/core/rng.hpp"
+#include "tarsus/shape/mesh.hpp"
 
 namespace tarsus::gravel {
 namespace {
@@ -287,6 +288,40 @@ TEST(DemWorld, SleepTimingDoesNotDependOnTheStep) {
     EXPECT_GE(t, s.sleep_time_s) << "step factor " << f;
     EXPECT_LE(t, s.sleep_time_s + 2.0 * s.bookkeeping_interval_s) << "step factor " << f;
   }
+}
+
+// A grain pressed onto a flat face made of two triangles, just beside their shared
+// diagonal, touches the plane once: the body feels one Hertz contact (δ = 20 µm), not two
+// (the second triangle's closest point, on the diagonal 0.07 mm away, is nearly as deep).
+// In a concave corner (floor and wall of the body at 90°) both contacts stay.
+double body_push_n(const TriangleMesh& mesh, const Vec3& centre) {
+  DemSettings s;
+  s.gravity_mps2 = Vec3::Zero();
+  DemWorld w(DemMaterial{}, DemBox{-0.05, 0.05, -0.05, 0.05, -0.05, 0.05}, s);
+  w.add_particle(centre, 0.004);
+  w.set_body(mesh);
+  w.set_body_state(BodyState{});
+  w.step(1e-9);
+  return w.body_wrench().force_n.norm();
+}
+
+TEST(DemWorld, OneContactPerFlatFaceOfTheBody) {
+  const double a = 0.01, r = 0.004, delta = 2e-5;
+  TriangleMesh plate;
+  plate.vertices = {Vec3(-a, -a, 0), Vec3(a, -a, 0), Vec3(a, a, 0), Vec3(-a, a, 0)};
+  plate.triangles = {{0, 1, 2}, {0, 2, 3}};
+  DemWorld probe(DemMaterial{}, DemBox{}, DemSettings{});
+  const double hertz = 4.0 / 3.0 * probe.wall_law().e_star_pa * std::sqrt(r) * delta * std::sqrt(delta);
+  const double beside = body_push_n(plate, Vec3(5e-5, -5e-5, r - delta));
+  EXPECT_NEAR(beside, hertz, 0.01 * hertz);
+  EXPECT_NEAR(body_push_n(plate, Vec3(0.004, -0.004, r - delta)), hertz, 0.01 * hertz);
+  // Concave corner: the floor z = 0 and a wall x = 0 facing +x; the grain touches both.
+  TriangleMesh corner = plate;
+  corner.vertices.insert(corner.vertices.end(), {Vec3(0, -a, 0), Vec3(0, a, 0), Vec3(0, a, 2 * a), Vec3(0, -a, 2 * a)});
+  corner.triangles.push_back({4, 5, 6});
+  corner.triangles.push_back({4, 6, 7});
+  const double both = body_push_n(corner, Vec3(r - delta, 0.003, r - delta));
+  EXPECT_NEAR(both, std::sqrt(2.0) * hertz, 0.02 * hertz);
 }
 
 }  // namespace

@@ -598,8 +598,35 @@ void DemWorld::body_forces(double dt) {
     }
     float* h = &body_hist_[3 * std::size_t(i)];
     if (nq == 0) { h[0] = h[1] = h[2] = 0.0f; continue; }
-    int deepest = 0;
-    for (int b = 1; b < nq; ++b) if (depth[b] > depth[deepest]) deepest = b;
+    // One contact per surface: contacts whose normals agree within kSameSurfaceCos (near
+    // coplanar triangles: a grain over a face near its edge also finds the edge of the
+    // next face, at a slightly smaller depth, and would be pushed twice) keep only the
+    // deepest. Contacts in a concave corner (normals apart) all stay. Greedy, deepest
+    // first (ties in triangle order): deterministic.
+    constexpr double kSameSurfaceCos = 0.97;  // 14°
+    if (nq > 1) {
+      int order[kMax];
+      for (int b = 0; b < nq; ++b) order[b] = b;
+      std::stable_sort(order, order + nq, [&](int a, int b) { return depth[a] > depth[b]; });
+      Vec3 kept_n[kMax], kept_q[kMax];
+      double kept_d[kMax];
+      int nk = 0;
+      for (int oi = 0; oi < nq; ++oi) {
+        const int b = order[oi];
+        const Vec3 nb = (pl - q_list[b]).normalized();
+        bool same = false;
+        for (int c = 0; c < nk; ++c)
+          if (nb.dot(kept_n[c]) > kSameSurfaceCos) { same = true; break; }
+        if (same) continue;
+        kept_n[nk] = nb;
+        kept_q[nk] = q_list[b];
+        kept_d[nk] = depth[b];
+        ++nk;
+      }
+      for (int c = 0; c < nk; ++c) { q_list[c] = kept_q[c]; depth[c] = kept_d[c]; }
+      nq = nk;
+    }
+    const int deepest = 0;  // after the merge the deepest comes first (or nq == 1)
     const double m = 1.0 / inv_m_[i];
     double* out = &cand_out_[6 * std::size_t(k)];
     for (int b = 0; b < nq; ++b) {
