@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 
+#include "bench_legs.hpp"
 #include "tarsus/core/file_io.hpp"
 #include "tarsus/env/fluid/fluid_environment.hpp"
 #include "tarsus/env/probes.hpp"
@@ -85,22 +86,8 @@ void BM_FluidBoxSweep(benchmark::State& state) {
 // Tank width across the stride (mm): 240 (DESIGN §3) and 160 (narrow, see docs/fluid.md).
 BENCHMARK(BM_FluidBoxSweep)->Arg(240)->Arg(160)->Unit(benchmark::kSecond)->Iterations(1);
 
-struct Leg {
-  TriangleMesh mesh;
-  LinkInertia tibia;
-};
-
-Leg leg_from_fixture(const std::string& file) {
-  const std::string here = __FILE__;
-  const std::string path = here.substr(0, here.rfind('/')) + "/../tests/data/genomes/" + file;
-  const Genome g = genome_from_json(read_text_file(path), path);
-  const VoxelGrid grid = voxelize(g).grid;
-  Leg leg;
-  leg.mesh = build_surface(grid).mesh;
-  const MassProperties mp = mass_properties(grid);
-  leg.tibia = tibia_link_inertia(mp.mass_kg, mp.com_m, mp.inertia_kgm2, default_leg_model());
-  return leg;
-}
+using bench::Leg;
+using bench::leg_from_genome;
 
 // $TARSUS_BENCH_FLUID: a fluid preset name or TOML file for the leg benchmarks (default
 // "water"), e.g. to compare solver settings.
@@ -117,7 +104,7 @@ fluid::FluidEnvironment& as_fluid(Environment& e) {
 
 // Control steps [range(0), range(0) + range(1)) of the stride on the commanded trajectory.
 void BM_FluidLegSegment(benchmark::State& state) {
-  const Leg leg = leg_from_fixture("good_seed1.json");
+  const Leg leg = leg_from_genome("good_seed1.json");
   auto env = bench_fluid_env();
   const LegModel model = default_leg_model();
   const Gait gait;
@@ -160,7 +147,7 @@ BENCHMARK(BM_FluidLegSegment)
     ->Iterations(1);
 
 void BM_FluidLegStride(benchmark::State& state) {
-  const Leg leg = leg_from_fixture("good_seed1.json");
+  const Leg leg = leg_from_genome("good_seed1.json");
   auto env = bench_fluid_env();
   const LegModel model = default_leg_model();
   const Gait gait;

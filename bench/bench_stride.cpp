@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "bench_legs.hpp"
 #include "tarsus/core/file_io.hpp"
 #include "tarsus/env/registry.hpp"
 #include "tarsus/genome/genome_json.hpp"
@@ -17,23 +18,8 @@ namespace {
 
 using namespace tarsus;
 
-struct Leg {
-  TriangleMesh mesh;
-  LinkInertia tibia;
-};
-
-Leg leg_from_genome(const std::string& file) {
-  // Fixtures beside the sources: <repo>/tests/data/genomes.
-  const std::string here = __FILE__;
-  const std::string path = here.substr(0, here.rfind('/')) + "/../tests/data/genomes/" + file;
-  const Genome g = genome_from_json(read_text_file(path), path);
-  const VoxelGrid grid = voxelize(g).grid;
-  Leg leg;
-  leg.mesh = build_surface(grid).mesh;
-  const MassProperties mp = mass_properties(grid);
-  leg.tibia = tibia_link_inertia(mp.mass_kg, mp.com_m, mp.inertia_kgm2, default_leg_model());
-  return leg;
-}
+using bench::Leg;
+using bench::leg_from_genome;
 
 void stride(benchmark::State& state, const std::string& genome, const std::string& soil) {
   const Leg leg = leg_from_genome(genome);

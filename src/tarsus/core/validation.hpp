@@ -47,4 +47,22 @@ inline ValidationResult make_relative_result(std::string name, std::string quant
   return r;
 }
 
+// A result whose measured value is itself the error (an RMS or maximum relative error
+// computed by the case): reference 0, error = measured.
+inline ValidationResult make_error_result(std::string name, std::string quantity,
+                                          double measured_error, double tolerance,
+                                          std::string source, std::string note = {}) {
+  ValidationResult r;
+  r.name = std::move(name);
+  r.quantity = std::move(quantity);
+  r.measured = measured_error;
+  r.reference = 0.0;
+  r.error = measured_error;
+  r.tolerance = tolerance;
+  r.pass = r.error <= tolerance;
+  r.reference_source = std::move(source);
+  r.note = std::move(note);
+  return r;
+}
+
 }  // namespace tarsus

@@ -25,17 +25,11 @@ std::vector<ValidationCase> fluid_validation_cases() {
   cases.push_back({"fluid/resting-column", "env", true, [] {
     const FluidParams p = fluid_preset("water");
     const RestingColumnResult r = resting_column(p);
-    ValidationResult v;
-    v.name = "fluid/hydrostatic/resting-column";
-    v.quantity = "layer_pressure_rms_error";
-    v.measured = r.rms_pressure_error;
-    v.reference = 0.0;
-    v.error = v.measured;
-    v.tolerance = 0.02;
-    v.pass = v.error <= v.tolerance;
-    v.reference_source = "hydrostatics: weight of the water above per unit area (ρ g d)";
-    v.note = "80 mm column, 60 mm deep, layer means over 0.2 s, relative to ρgH; max " +
-             format_number(r.max_pressure_error);
+    const ValidationResult v = make_error_result(
+        "fluid/hydrostatic/resting-column", "layer_pressure_rms_error", r.rms_pressure_error,
+        0.02, "hydrostatics: weight of the water above per unit area (ρ g d)",
+        "80 mm column, 60 mm deep, layer means over 0.2 s, relative to ρgH; max " +
+            format_number(r.max_pressure_error));
     return std::vector<ValidationResult>{v};
   }});
   cases.push_back({"fluid/dam-break", "env", true, [] {
@@ -46,17 +40,12 @@ std::vector<ValidationCase> fluid_validation_cases() {
       FluidParams p = fluid_preset("water");
       p.spacing_m /= refine;
       const DamBreakResult r = dam_break(p);
-      ValidationResult v;
-      v.name = "fluid/dam-break/a=2.25in,d0=" + format_number(p.spacing_m * 1e3) + "mm";
-      v.quantity = "front_Z_max_rel_error_T>=1";
-      v.measured = dam_break_max_error(r, 1.0);
-      v.reference = 0.0;
-      v.error = v.measured;
-      v.tolerance = 0.10;
-      v.pass = v.error <= v.tolerance;
-      v.reference_source = "Martin & Moyce 1952, a = 2.25 in series (REFERENCES.md, Water)";
-      v.note = "max |Z − Z_MM|/Z_MM over samples 1 ≤ T ≤ 3.4, column a = 57.15 mm, " +
-               std::to_string(r.particles) + " particles";
+      const ValidationResult v = make_error_result(
+          "fluid/dam-break/a=2.25in,d0=" + format_number(p.spacing_m * 1e3) + "mm",
+          "front_Z_max_rel_error_T>=1", dam_break_max_error(r, 1.0), 0.10,
+          "Martin & Moyce 1952, a = 2.25 in series (REFERENCES.md, Water)",
+          "max |Z − Z_MM|/Z_MM over samples 1 ≤ T ≤ 3.4, column a = 57.15 mm, " +
+              std::to_string(r.particles) + " particles");
       out.push_back(v);
     }
     return out;
