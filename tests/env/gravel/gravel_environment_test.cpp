@@ -172,6 +172,24 @@ TEST(GravelEnvironment, SameWrenchForOneAndTwoThreads) {
   EXPECT_EQ(f[0].z(), f[1].z());
 }
 
+// lane_offset_m shifts the leg's path sideways through the bed: half a grain over, the
+// block meets other grains (another wrench, same order of size); a lane outside the
+// container meets none.
+TEST(GravelEnvironment, LaneOffsetMovesThePathSideways) {
+  auto opts = small_env_options(shared_dir());
+  GravelEnvironment centre(opts);
+  const auto w0 = push_block(centre, 96);
+  opts.lane_offset_m = 0.004;
+  GravelEnvironment beside(opts);
+  const auto w1 = push_block(beside, 96);
+  EXPECT_DOUBLE_EQ(beside.world().body_state().pose.translation().y(), 0.004);
+  EXPECT_GT(w1[95].force_n.z(), 0.5);
+  EXPECT_NE(w0[95].force_n.z(), w1[95].force_n.z());
+  opts.lane_offset_m = 1.0;
+  GravelEnvironment outside(opts);
+  EXPECT_EQ(push_block(outside, 96)[95].force_n.norm(), 0.0);
+}
+
 TEST(GravelEnvironment, Registered) {
   const auto names = environment_names();
   EXPECT_NE(std::find(names.begin(), names.end(), "gravel"), names.end());

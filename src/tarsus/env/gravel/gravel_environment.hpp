@@ -23,6 +23,11 @@ struct GravelEnvironmentOptions {
   // then follows this material.
   std::optional<GravelParams> contact_material;
   double contact_dt_s = 0.0;  // > 0: contact step of the run (not of the bed's settling)
+  // Shifts the leg's path sideways (+y, world frame) through the bed: another lane is
+  // another realisation of the grains it meets (one stride is one chaotic sample,
+  // docs/gravel.md). Forces and torques are unchanged in meaning (the torque is about the
+  // shifted mesh-frame origin).
+  double lane_offset_m = 0.0;
 };
 
 class GravelEnvironment : public Environment {
