@@ -14,6 +14,9 @@ namespace tarsus::fluid {
 namespace {
 
 constexpr char kMagic[8] = {'T', 'S', 'P', 'H', 'T', 'A', 'N', 'K'};
+// Part of the hash: bump it whenever the solver or the relaxation changes what a relaxed
+// tank looks like (the parameters alone do not cover code changes; an old tank would be
+// silently reused). 1: DFSPH of 2026-12-12.
 constexpr std::uint32_t kVersion = 1;
 
 std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
