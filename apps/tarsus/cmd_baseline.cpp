@@ -45,12 +45,23 @@ struct BaselineOptions {
   std::string soil, robot, gait, dir, out, write_stl, svg, write_svg, from;
   bool no_fea = false;
   bool json = false;
+  int lanes = 1;  // gravel: mean over this many lanes 3 mm apart
 };
+
+// Lane k of n: the gravel leg path shifted by (k − (n−1)/2) × 3 mm (n = 5: −6 … +6 mm).
+constexpr double kLaneSpacingM = 0.003;
+double lane_offset_m(int k, int n) { return (k - 0.5 * (n - 1)) * kLaneSpacingM; }
 
 struct Leg {
   std::string name, description, file;
   LegMesh mesh;
 };
+
+double mean_of(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / double(v.size());
+}
 
 nlohmann::json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
@@ -229,13 +240,26 @@ void run_baseline(const BaselineOptions& o) {
     return;
   }
   if (o.env.empty()) throw InputError("--env", "", "required (soil, gravel, fluid as built)");
+  if (o.lanes < 1 || o.lanes > 15)
+    throw InputError("--lanes", "",
+                     "value " + std::to_string(o.lanes) + " out of range [1, 15]");
+  if (o.lanes > 1 && o.env != "gravel")
+    throw InputError("--lanes", "",
+                     "value " + std::to_string(o.lanes) +
+                         ": more than one lane is for --env gravel only (soil and water strides "
+                         "are not chaotic samples)");
   // Everything read and checked before the first evaluation.
   EvaluationConfig config;
   load_robot_and_gait(o.robot, o.gait, config.robot, config.gait);
   EnvironmentOptions env_options;
   env_options.material = o.soil;
   env_options.material_source = "--soil";
-  std::unique_ptr<Environment> env = make_environment(o.env, env_options);
+  // One environment per lane (lane 0 of 1 is the plain path).
+  std::vector<std::unique_ptr<Environment>> envs;
+  for (int k = 0; k < o.lanes; ++k) {
+    env_options.lane_offset_m = o.lanes > 1 ? lane_offset_m(k, o.lanes) : 0.0;
+    envs.push_back(make_environment(o.env, env_options));
+  }
   if (!o.no_fea) config.fea_loads = load_stored_fea_loads(o.env, o.soil).loads;  // as evaluate
   for (const auto& [flag, file] :
        {std::pair<const char*, std::string>{"--out", o.out}, {"--svg", o.svg}}) {
@@ -256,8 +280,35 @@ void run_baseline(const BaselineOptions& o) {
     for (const std::string& w : leg.mesh.warnings)
       std::fprintf(stderr, "warning: %s: %s\n", leg.file.c_str(), w.c_str());
     const VoxelGrid grid = voxelize_mesh(leg.mesh.mesh, config.voxelize);
-    const GenomeEvaluation ev = evaluate_leg_detailed(grid, &leg.mesh.mesh, config, *env);
-    const EvaluationRecord& r = ev.record;
+    // Every lane; the record reported is the first lane's with fitness and τ̄ replaced by
+    // the means over the lanes (a rejection in any lane rejects the leg).
+    std::vector<double> lane_fitness, lane_tau, lane_env_tau, lane_time;
+    GenomeEvaluation ev;
+    for (int k = 0; k < o.lanes; ++k) {
+      GenomeEvaluation e = evaluate_leg_detailed(grid, &leg.mesh.mesh, config, *envs[std::size_t(k)]);
+      const EvaluationRecord& rk = e.record;
+      if (o.lanes > 1)
+        std::fprintf(stderr, "baseline:   lane %+.0f mm: %s\n", 1e3 * lane_offset_m(k, o.lanes),
+                     rk.ok() ? ("fitness " + std::to_string(rk.fitness)).c_str() : "rejected");
+      lane_fitness.push_back(rk.fitness);
+      lane_tau.push_back(rk.torque_mean_nm);
+      lane_env_tau.push_back(rk.env_torque_mean_nm);
+      lane_time.push_back(rk.time_shape_s + rk.time_fea_s + rk.time_sim_s);
+      const bool first_rejection = !rk.ok() && (k == 0 || ev.record.ok());
+      if (k == 0 || first_rejection) ev = std::move(e);
+      if (!ev.record.ok()) break;
+    }
+    EvaluationRecord r = ev.record;
+    double fitness_sd = 0.0, time_s = 0.0;
+    for (double t : lane_time) time_s += t;
+    if (r.ok() && o.lanes > 1) {
+      r.fitness = mean_of(lane_fitness);
+      r.torque_mean_nm = mean_of(lane_tau);
+      r.env_torque_mean_nm = mean_of(lane_env_tau);
+      double ss = 0.0;
+      for (double f : lane_fitness) ss += (f - r.fitness) * (f - r.fitness);
+      fitness_sd = std::sqrt(ss / double(o.lanes - 1));
+    }
     nlohmann::json j = {{"leg", leg.name},
                         {"file", leg.file},
                         {"status", r.ok() ? "ok" : "rejected"},
@@ -269,7 +320,15 @@ void run_baseline(const BaselineOptions& o) {
                         {"tibia_mass_kg", ev.tibia.mass_kg},
                         {"faces", leg.mesh.mesh.face_count()},
                         {"fea_screened", ev.fea_screened},
-                        {"time_s", r.time_shape_s + r.time_fea_s + r.time_sim_s}};
+                        {"time_s", time_s}};
+    if (o.lanes > 1 && r.ok()) {
+      nlohmann::json offsets = nlohmann::json::array();
+      for (int k = 0; k < o.lanes; ++k) offsets.push_back(1e3 * lane_offset_m(k, o.lanes));
+      j["lanes_mm"] = offsets;
+      j["fitness_sd"] = fitness_sd;
+      j["fitness_per_lane"] = lane_fitness;
+      j["torque_mean_nm_per_lane"] = lane_tau;
+    }
     if (!leg.description.empty()) j["description"] = leg.description;
     if (!r.ok()) {
       j["reject_kind"] = r.reject_kind;
@@ -284,10 +343,11 @@ void run_baseline(const BaselineOptions& o) {
                  leg.name.c_str(),
                  r.ok() ? ("fitness " + std::to_string(r.fitness)).c_str()
                         : ("rejected (" + r.reject_kind + ")").c_str(),
-                 r.time_shape_s + r.time_fea_s + r.time_sim_s);
+                 time_s);
     rows.push_back(std::move(j));
   }
   nlohmann::json out = {{"environment", o.env},
+                        {"lanes", o.lanes},
                         {"material", o.soil},
                         {"fea_screen", !o.no_fea},
                         {"legs", rows},
@@ -310,7 +370,11 @@ void run_baseline(const BaselineOptions& o) {
   for (const auto& j : rows) {
     const bool ok = j["status"] == "ok";
     char fitness[32] = "rejected";
-    if (ok) std::snprintf(fitness, sizeof fitness, "%.5g", j["fitness"].get<double>());
+    if (ok && j.contains("fitness_sd"))
+      std::snprintf(fitness, sizeof fitness, "%.4g±%.2g", j["fitness"].get<double>(),
+                    j["fitness_sd"].get<double>());
+    else if (ok)
+      std::snprintf(fitness, sizeof fitness, "%.5g", j["fitness"].get<double>());
     std::snprintf(line, sizeof line, "%-20s %9s %8.4f %11.4f %6.3f %8d %7.1f %10.1f\n",
                   j["leg"].get<std::string>().c_str(), fitness, j["torque_mean_nm"].get<double>(),
                   j["env_torque_mean_nm"].get<double>(), j["occupancy_percent"].get<double>(),
@@ -353,6 +417,10 @@ void setup_baseline(CLI::App& app) {
   sub->add_option("--write-svg", o->write_svg,
                   "Draw each leg (front and side views, SVG) into DIR and stop")
       ->type_name("DIR");
+  sub->add_option("--lanes", o->lanes,
+                  "Gravel: mean (and SD) over N lanes, the leg's path shifted by 3 mm steps "
+                  "(one DEM stride is a chaotic sample; default 1)")
+      ->type_name("N");
   sub->add_flag("--no-fea", o->no_fea,
                 "Skip the FEA screen (default: the environment's stored loads)");
   sub->add_flag("--json", o->json, "Print a JSON object");

@@ -109,7 +109,9 @@ TEST(BaselineCli, BadInputExitsTwoWithOneLine) {
        {std::string("--env nowhere"), std::string(""), "--env soil --dir '" + d.string() + "'",
         "--env soil --dir '" + (d / "missing").string() + "'",
         "--write-stl '" + d.string() + "' --env soil",
-        "--env soil --svg '" + (d / "no" / "chart.svg").string() + "'"}) {
+        "--env soil --svg '" + (d / "no" / "chart.svg").string() + "'",
+        std::string("--env soil --lanes 3"), std::string("--env gravel --lanes 0"),
+        std::string("--env gravel --lanes 16")}) {
     const Result r = run("baseline " + args, true);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;

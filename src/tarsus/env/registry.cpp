@@ -34,6 +34,7 @@ std::unique_ptr<Environment> make_gravel(const EnvironmentOptions& o) {
   g.bed.container_x_m = o.container_x_m;
   g.bed.container_y_m = o.container_y_m;
   g.bed.depth_m = o.container_depth_m;
+  g.lane_offset_m = o.lane_offset_m;
   return std::make_unique<gravel::GravelEnvironment>(g);
 }
 

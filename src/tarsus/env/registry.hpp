@@ -18,6 +18,10 @@ struct EnvironmentOptions {
   double container_x_m = 0.36;             // container, centred on the origin (DESIGN §3)
   double container_y_m = 0.24;
   double container_depth_m = 0.07;
+  // Gravel: the leg's path shifted sideways (+y) through the bed, another realisation of
+  // the grains it meets (one DEM stride is one chaotic sample, docs/gravel.md). Ignored by
+  // soil and water.
+  double lane_offset_m = 0.0;
 };
 
 // Known environment names, sorted ("soil"; gravel and fluid when they exist).
