@@ -134,7 +134,6 @@ PlateDragResult plate_drag(Environment& env, const PlateDragOptions& o) {
       r.mean_drag_n += -w.force_n.x();
       r.mean_lift_n += w.force_n.z();
       r.peak_drag_n = std::max(r.peak_drag_n, -w.force_n.x());
-      r.window_drag_n.push_back(-w.force_n.x());
       ++n_window;
     }
     ++r.steps;

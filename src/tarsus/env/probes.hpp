@@ -66,7 +66,6 @@ struct PlateDragResult {
   double mean_lift_n = 0.0;      // mean F_z over the same window
   double peak_drag_n = 0.0;
   int steps = 0;
-  std::vector<double> window_drag_n;  // −F_x per control step over the averaging window
 };
 
 PlateDragResult plate_drag(Environment& env, const PlateDragOptions& opts = {});

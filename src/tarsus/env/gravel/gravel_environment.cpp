@@ -52,13 +52,9 @@ StepStatus GravelEnvironment::step(const BodyState& state, double dt_s, Wrench& 
   }
   const int n = std::max(1, int(std::ceil(dt_s / dt_c_ - 1e-9)));
   const double h = dt_s / n;
-  if (opts_.lane_offset_m != 0.0) {
-    BodyState shifted = state;
-    shifted.pose.pretranslate(Vec3(0.0, opts_.lane_offset_m, 0.0));
-    world_->set_body_state(shifted);
-  } else {
-    world_->set_body_state(state);
-  }
+  BodyState shifted = state;  // the lane: the whole path moved sideways (0 by default)
+  shifted.pose.pretranslate(Vec3(0.0, opts_.lane_offset_m, 0.0));
+  world_->set_body_state(shifted);
   for (int k = 0; k < n; ++k) {
     world_->step(h);
     wrench.force_n += world_->body_wrench().force_n;
