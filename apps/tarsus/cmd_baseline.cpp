@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "tarsus/analysis/summary_stats.hpp"
 #include "tarsus/core/error.hpp"
 #include "tarsus/core/file_io.hpp"
 #include "tarsus/env/registry.hpp"
@@ -56,12 +57,6 @@ struct Leg {
   std::string name, description, file;
   LegMesh mesh;
 };
-
-double mean_of(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / double(v.size());
-}
 
 nlohmann::json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
@@ -282,32 +277,31 @@ void run_baseline(const BaselineOptions& o) {
     const VoxelGrid grid = voxelize_mesh(leg.mesh.mesh, config.voxelize);
     // Every lane; the record reported is the first lane's with fitness and τ̄ replaced by
     // the means over the lanes (a rejection in any lane rejects the leg).
-    std::vector<double> lane_fitness, lane_tau, lane_env_tau, lane_time;
+    std::vector<double> lane_fitness, lane_tau, lane_env_tau;
+    double time_s = 0.0;
     GenomeEvaluation ev;
     for (int k = 0; k < o.lanes; ++k) {
       GenomeEvaluation e = evaluate_leg_detailed(grid, &leg.mesh.mesh, config, *envs[std::size_t(k)]);
       const EvaluationRecord& rk = e.record;
       if (o.lanes > 1)
-        std::fprintf(stderr, "baseline:   lane %+.0f mm: %s\n", 1e3 * lane_offset_m(k, o.lanes),
+        std::fprintf(stderr, "baseline:   lane %+.1f mm: %s\n", 1e3 * lane_offset_m(k, o.lanes),
                      rk.ok() ? ("fitness " + std::to_string(rk.fitness)).c_str() : "rejected");
       lane_fitness.push_back(rk.fitness);
       lane_tau.push_back(rk.torque_mean_nm);
       lane_env_tau.push_back(rk.env_torque_mean_nm);
-      lane_time.push_back(rk.time_shape_s + rk.time_fea_s + rk.time_sim_s);
-      const bool first_rejection = !rk.ok() && (k == 0 || ev.record.ok());
-      if (k == 0 || first_rejection) ev = std::move(e);
+      time_s += rk.time_shape_s + rk.time_fea_s + rk.time_sim_s;
+      // Lane 0's record is reported, or the first rejection (which ends the leg's lanes).
+      if (k == 0 || !rk.ok()) ev = std::move(e);
       if (!ev.record.ok()) break;
     }
     EvaluationRecord r = ev.record;
-    double fitness_sd = 0.0, time_s = 0.0;
-    for (double t : lane_time) time_s += t;
+    double fitness_sd = 0.0;
     if (r.ok() && o.lanes > 1) {
-      r.fitness = mean_of(lane_fitness);
-      r.torque_mean_nm = mean_of(lane_tau);
-      r.env_torque_mean_nm = mean_of(lane_env_tau);
-      double ss = 0.0;
-      for (double f : lane_fitness) ss += (f - r.fitness) * (f - r.fitness);
-      fitness_sd = std::sqrt(ss / double(o.lanes - 1));
+      const analysis::MeanSe f = analysis::mean_se(lane_fitness);
+      r.fitness = f.mean;
+      r.torque_mean_nm = analysis::mean_se(lane_tau).mean;
+      r.env_torque_mean_nm = analysis::mean_se(lane_env_tau).mean;
+      fitness_sd = f.se * std::sqrt(double(f.n));  // the sample SD of one lane
     }
     nlohmann::json j = {{"leg", leg.name},
                         {"file", leg.file},
