@@ -241,6 +241,51 @@ TEST(DemWorld, ContactHistorySurvivesListRebuilds) {
   EXPECT_EQ(h[0], h[2]);
 }
 
+// A closed box mesh centred on the origin (outward normals).
+TriangleMesh box_mesh(double hx, double hy, double hz) {
+  TriangleMesh m;
+  for (int c = 0; c < 8; ++c)
+    m.vertices.push_back(Vec3((c & 1) ? hx : -hx, (c & 2) ? hy : -hy, (c & 4) ? hz : -hz));
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+
+// Incremental list builds (only the grains that moved since the last build search the
+// grid; the sleepers keep their pairs) give the same list, order and history as full
+// builds: a heap put to sleep, then a small box pushed into one corner of it (waking
+// grains as it goes), ends bit-identical either way, and with 2 threads.
+std::uint64_t heap_poked_by_box(bool incremental, bool threaded, long* incremental_builds) {
+  DemWorld w = make_heap(150, 0.3, 0.6, 9, true, threaded);
+  w.settings().incremental_lists = incremental;
+  w.settings().skin_m = 4e-4;  // a thin skin: many builds while the box goes in
+  const double dt = w.default_time_step_s();
+  for (int k = 0; k < int(0.2 / dt); ++k) w.step(dt);
+  w.sleep_all();  // all asleep: what the box wakes is what the incremental builds handle
+  w.set_body(box_mesh(0.003, 0.003, 0.01));
+  BodyState b;
+  b.pose.translation() = Vec3(-0.022, -0.022, 0.05);
+  b.linear_velocity_mps = Vec3(0.0, 0.0, -0.05);
+  w.set_body_state(b);
+  for (int k = 0; k < int(0.12 / dt); ++k) w.step(dt);
+  *incremental_builds = w.timers().incremental_builds;
+
+  return w.state_hash();
+}
+
+TEST(DemWorld, IncrementalListBuildsMatchFullBuilds) {
+  long inc_full = 0, inc_on = 0, inc_threaded = 0;
+  omp_set_num_threads(1);
+  const std::uint64_t full = heap_poked_by_box(false, false, &inc_full);
+  const std::uint64_t on = heap_poked_by_box(true, false, &inc_on);
+  omp_set_num_threads(2);
+  const std::uint64_t threaded = heap_poked_by_box(true, true, &inc_threaded);
+  EXPECT_EQ(inc_full, 0);
+  EXPECT_GT(inc_on, 10);
+  EXPECT_EQ(full, on);
+  EXPECT_EQ(full, threaded);
+}
+
 // Sleeping, force test: a grain asleep on the floor, then an awake grain placed on it with
 // an overlap whose elastic force is 40 times its own weight (a leg's stress arriving
 // through the packing) wakes it when wake_force_factor is on, and only then; a light

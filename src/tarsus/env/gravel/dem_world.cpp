@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <cstring>
 #include <istream>
@@ -46,13 +47,14 @@ int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
   const double m = mat_.density_kg_per_m3 * 4.0 / 3.0 * kPi * radius_m * radius_m * radius_m;
   x_.push_back(p.x()); y_.push_back(p.y()); z_.push_back(p.z());
   vx_.push_back(v.x()); vy_.push_back(v.y()); vz_.push_back(v.z());
-  pvx_.push_back(v.x()); pvy_.push_back(v.y()); pvz_.push_back(v.z());
-  for (auto* a : {&wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_, &ty_, &tz_, &pwx_, &pwy_, &pwz_})
-    a->push_back(0.0);
+  for (auto* a : {&wx_, &wy_, &wz_}) a->push_back(0.0);
   x0_.push_back(p.x()); y0_.push_back(p.y()); z0_.push_back(p.z());
   r_.push_back(radius_m);
   inv_m_.push_back(1.0 / m);
   inv_i_.push_back(1.0 / (0.4 * m * radius_m * radius_m));
+  load_.push_back(GrainLoad{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, inv_m_.back(), inv_i_.back()});
+  pos_.push_back(GrainPos{p.x(), p.y(), p.z(), radius_m});
+  kin_.push_back(GrainKin{v.x(), v.y(), v.z(), 0.0, 0.0, 0.0, radius_m, inv_m_.back()});
   awake_.push_back(1);
   awake_next_.push_back(1);
   fixed_.push_back(0);
@@ -68,6 +70,7 @@ int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
   if (row_start_.size() == x_.size()) {
     row_start_.push_back(row_start_.back());
     list_valid_ = false;
+    incremental_ok_ = false;  // the new grain has no pairs yet: the next build is full
     active_dirty_ = true;
     awake_list_.push_back(int(x_.size() - 1));
   } else {
@@ -108,6 +111,7 @@ double DemWorld::contact_time_s(double v) const {
 
 void DemWorld::clear_pairs() {
   list_valid_ = false;
+  incremental_ok_ = false;
   forces_valid_ = false;
   active_dirty_ = true;
   row_start_.assign(size() + 1, 0);
@@ -136,9 +140,14 @@ void DemWorld::set_body(const TriangleMesh& mesh) {
     const double len = n.norm();
     tri_normal_[t] = len > 0.0 ? Vec3(n / len) : Vec3::Zero();
   }
-  // Static grid in the mesh frame: each cell lists the triangles within r_max of it.
+  // Static grid in the mesh frame: each cell lists the triangles within r_max of it. Cells
+  // of r_max, and a triangle goes only into the cells of its inflated box whose centre is
+  // within r_max + the half-diagonal of it (no point of a farther cell can be within r_max
+  // of it): a long shaft triangle no longer fills every cell of its box. The triangles of a
+  // cell keep index order, so the contacts found are the same as with the box test.
   const double inflate = std::max(r_max_, 1e-4);
-  bcell_ = std::max(2.0 * inflate, 1e-3);
+  bcell_ = std::max(inflate, 2e-3);  // ≥ 2 mm: the grid of a fine material stays small
+  const double reach = inflate + 0.5 * std::sqrt(3.0) * bcell_;
   bgrid_lo_ = body_local_lo_ - Vec3::Constant(inflate);
   const Vec3 ext = body_local_hi_ - body_local_lo_ + Vec3::Constant(2.0 * inflate);
   bnx_ = std::max(1, int(std::ceil(ext.x() / bcell_)));
@@ -161,10 +170,17 @@ void DemWorld::set_body(const TriangleMesh& mesh) {
     const int y1 = clampi(int(std::floor(hi.y() / bcell_)), bny_);
     const int z0 = clampi(int(std::floor(lo.z() / bcell_)), bnz_);
     const int z1 = clampi(int(std::floor(hi.z() / bcell_)), bnz_);
+    const Vec3& a = vert_[tri_[t][0]];
+    const Vec3& b = vert_[tri_[t][1]];
+    const Vec3& c = vert_[tri_[t][2]];
     for (int cz = z0; cz <= z1; ++cz)
       for (int cy = y0; cy <= y1; ++cy)
-        for (int cx = x0; cx <= x1; ++cx)
+        for (int cx = x0; cx <= x1; ++cx) {
+          const Vec3 centre = bgrid_lo_ + bcell_ * Vec3(cx + 0.5, cy + 0.5, cz + 0.5);
+          if ((closest_point_on_triangle(centre, a, b, c) - centre).squaredNorm() > reach * reach)
+            continue;
           lists[(std::size_t(cz) * bny_ + cy) * bnx_ + cx].push_back(int(t));
+        }
   }
   bcell_start_.assign(ncell + 1, 0);
   bcell_tris_.clear();
@@ -237,8 +253,10 @@ bool DemWorld::list_needs_rebuild() const {
 
 void DemWorld::build_neighbour_list() {
   const int n = int(size());
-  // Skin 0.4 d: fewer list builds in a stride than 0.2 d (the forces do not depend on it).
-  skin_ = set_.skin_m > 0.0 ? set_.skin_m : 0.8 * r_max_;
+  // Skin 0.2 d: the forces do not depend on it (the contacts found, their order and history
+  // are the same for any skin). A thinner skin means fewer pairs to sweep and more builds;
+  // with incremental builds (only the grains that moved search) 0.2 d is the cheaper.
+  skin_ = set_.skin_m > 0.0 ? set_.skin_m : 0.4 * r_max_;
   cell_ = 2.0 * r_max_ + skin_;
   gx_ = std::max(1, int((box_.x_max - box_.x_min) / cell_));
   gy_ = std::max(1, int((box_.y_max - box_.y_min) / cell_));
@@ -249,6 +267,7 @@ void DemWorld::build_neighbour_list() {
   const double cz_w = (box_.z_ceiling - box_.z_floor) / gz_;
   cell_ = std::min({cx_w, cy_w, cz_w});
   const std::size_t ncell = std::size_t(gx_) * gy_ * gz_;
+  refresh_packed();
 
   // Counting sort of particles into cells.
   particle_cell_.resize(n);
@@ -272,6 +291,14 @@ void DemWorld::build_neighbour_list() {
   old_pair_j_.swap(pair_j_);
   old_hist_.swap(hist_);
   const bool have_old = int(old_row_start_.size()) == n + 1;
+  // Incremental when the old list is a complete list of these grains with this cut-off.
+  const bool incremental = set_.incremental_lists && incremental_ok_ && have_old && skin_ == list_skin_ &&
+                           cell_ == list_cell_ && int(old_pair_j_.size()) == old_row_start_[n];
+  if (incremental && incremental_rows()) {
+    ++timers_.incremental_builds;
+    finish_list();
+    return;
+  }
 
   row_count_.assign(n + 1, 0);
   auto visit = [&](int i, auto&& on_pair) {
@@ -335,6 +362,13 @@ void DemWorld::build_neighbour_list() {
     }
     x0_[i] = x_[i]; y0_[i] = y_[i]; z0_[i] = z_[i];
   }
+  finish_list();
+}
+
+// The transpose, the flags and what the next build needs to go incremental.
+void DemWorld::finish_list() {
+  const int n = int(size());
+  const int npairs = row_start_[n];
   // Transpose (serial, pair order): the pairs in which each particle is the second.
   col_start_.assign(n + 1, 0);
   for (int p = 0; p < npairs; ++p) ++col_start_[pair_j_[p] + 1];
@@ -346,18 +380,173 @@ void DemWorld::build_neighbour_list() {
   touch_.assign(npairs, 1);  // unknown yet: the first pass clears the history of what is open
   list_valid_ = true;
   active_dirty_ = true;
+  incremental_ok_ = true;
+  list_skin_ = skin_;
+  list_cell_ = cell_;
   ++timers_.list_builds;
 }
 
+// The new list from the old one (sorted rows, same cut-off, same grains): a grain that has
+// not moved since the last build (x == x0 exactly: every sleeper) keeps its pairs with the
+// other unmoved grains as they were; only the grains that moved search the grid. The rows,
+// their order and the carried history are those of a full build (bit-identical), at a cost
+// of O(n + pairs + moved × stencil) instead of O(n × stencil): in a stride most of the bed
+// sleeps. Returns false (nothing changed) when so many moved that a full build is cheaper.
+bool DemWorld::incremental_rows() {
+  const int n = int(size());
+  moved_.assign(n, 0);
+  int nmoved = 0;
+  for (int i = 0; i < n; ++i) {
+    const bool m = x_[i] != x0_[i] || y_[i] != y0_[i] || z_[i] != z0_[i];
+    moved_[i] = char(m);
+    nmoved += m;
+  }
+  if (nmoved > n / 4) return false;
+  // Pairs with a moved grain, (i < j), each once: a moved grain m emits its pairs with the
+  // unmoved grains and with the moved grains above it.
+  fresh_.clear();
+  for (int m = 0; m < n; ++m) {
+    if (!moved_[m]) continue;
+    const int ci = particle_cell_[m];
+    const int a = ci % gx_, b = (ci / gx_) % gy_, c = ci / (gx_ * gy_);
+    for (int dc = -1; dc <= 1; ++dc) {
+      const int cc = c + dc;
+      if (cc < 0 || cc >= gz_) continue;
+      for (int db = -1; db <= 1; ++db) {
+        const int bb = b + db;
+        if (bb < 0 || bb >= gy_) continue;
+        for (int da = -1; da <= 1; ++da) {
+          const int aa = a + da;
+          if (aa < 0 || aa >= gx_) continue;
+          const int cell = (cc * gy_ + bb) * gx_ + aa;
+          for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+            const int j = cell_items_[k];
+            if (j == m || (moved_[j] && j < m)) continue;
+            const double dx = x_[m] - x_[j], dy = y_[m] - y_[j], dz = z_[m] - z_[j];
+            const double cut = r_[m] + r_[j] + skin_;
+            if (dx * dx + dy * dy + dz * dz < cut * cut)
+              fresh_.push_back(m < j ? std::pair<int, int>{m, j} : std::pair<int, int>{j, m});
+          }
+        }
+      }
+    }
+  }
+  // Fresh pairs by row (counting sort), each row sorted by j.
+  fresh_start_.assign(n + 1, 0);
+  for (const auto& q : fresh_) ++fresh_start_[q.first + 1];
+  for (int i = 0; i < n; ++i) fresh_start_[i + 1] += fresh_start_[i];
+  fresh_j_.resize(fresh_.size());
+  row_count_.assign(fresh_start_.begin(), fresh_start_.end() - 1);
+  for (const auto& q : fresh_) fresh_j_[row_count_[q.first]++] = q.second;
+  for (int i = 0; i < n; ++i) std::sort(fresh_j_.begin() + fresh_start_[i], fresh_j_.begin() + fresh_start_[i + 1]);
+  // Rows: the kept old pairs (both unmoved) merged with the fresh ones; a fresh pair that was
+  // in the old list takes its history along.
+  row_start_.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    int kept = 0;
+    if (!moved_[i])
+      for (int q = old_row_start_[i]; q < old_row_start_[i + 1]; ++q) kept += !moved_[old_pair_j_[q]];
+    row_start_[i + 1] = row_start_[i] + kept + (fresh_start_[i + 1] - fresh_start_[i]);
+  }
+  const int npairs = row_start_[n];
+  pair_j_.resize(npairs);
+  pair_i_.resize(npairs);
+  hist_.assign(std::size_t(npairs) * kHist, 0.0f);
+  for (int i = 0; i < n; ++i) {
+    int w = row_start_[i];
+    int q = old_row_start_[i];
+    const int qe = old_row_start_[i + 1];
+    int f = fresh_start_[i];
+    const int fe = fresh_start_[i + 1];
+    auto take_old = [&](int qq) {
+      pair_j_[w] = old_pair_j_[qq];
+      std::memcpy(&hist_[std::size_t(w) * kHist], &old_hist_[std::size_t(qq) * kHist],
+                  sizeof(float) * kHist);
+      ++w;
+    };
+    while (q < qe || f < fe) {
+      const int jo = q < qe ? old_pair_j_[q] : INT_MAX;
+      const int jf = f < fe ? fresh_j_[f] : INT_MAX;
+      if (jo < jf) {  // an old pair not fresh: kept if both are unmoved, else gone
+        if (!moved_[i] && !moved_[jo]) take_old(q);
+        ++q;
+      } else if (jf < jo) {  // a new pair
+        pair_j_[w++] = jf;
+        ++f;
+      } else {  // fresh and old: the history carries over
+        take_old(q);
+        ++q;
+        ++f;
+      }
+    }
+    for (int p = row_start_[i]; p < row_start_[i + 1]; ++p) pair_i_[p] = i;
+    if (moved_[i]) { x0_[i] = x_[i]; y0_[i] = y_[i]; z0_[i] = z_[i]; }
+  }
+  return true;
+}
+
+void DemWorld::refresh_packed() {
+  const std::size_t n = size();
+  pos_.resize(n);
+  kin_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    pos_[i] = GrainPos{x_[i], y_[i], z_[i], r_[i]};
+    kin_[i] = GrainKin{vx_[i], vy_[i], vz_[i], wx_[i], wy_[i], wz_[i], r_[i], inv_m_[i]};
+  }
+}
+
+// The pairs with at least one awake grain, in pair order. O(n + pairs of awake grains): only
+// the rows of awake grains and of the sleepers next to one (found through the awake grains'
+// columns) are read, not the whole list (most of a bed sleeps through a stride).
 void DemWorld::rebuild_active_pairs() {
   active_pairs_.clear();
+  const int n = int(size());
   const int npairs = int(pair_j_.size());
+  const bool indexed = int(row_start_.size()) == n + 1 && int(col_start_.size()) == n + 1 &&
+                       row_start_[n] == npairs && col_start_[n] == npairs;
   if (!set_.sleep) {
     active_pairs_.resize(npairs);
     for (int p = 0; p < npairs; ++p) active_pairs_[p] = p;
-  } else {
+  } else if (!indexed) {  // a list being extended (add_particle): scan every pair
     for (int p = 0; p < npairs; ++p)
       if (awake_[pair_i_[p]] || awake_[pair_j_[p]]) active_pairs_.push_back(p);
+  } else {
+    row_mark_.resize(n, 0);
+    active_pairs_.resize(npairs);
+    // Local pointers: the char stores would otherwise reload every member's data pointer.
+    char* __restrict mark = row_mark_.data();
+    const char* __restrict awake = awake_.data();
+    const int* __restrict rows = row_start_.data();
+    const int* __restrict cols = col_start_.data();
+    const int* __restrict col_pair = col_pair_.data();
+    const int* __restrict pi = pair_i_.data();
+    const int* __restrict pj = pair_j_.data();
+    int* __restrict act = active_pairs_.data();
+    for (int i = 0; i < n; ++i) {
+      if (!awake[i]) continue;
+      mark[i] = 1;
+      for (int a = cols[i]; a < cols[i + 1]; ++a) mark[pi[col_pair[a]]] = 1;
+    }
+    int na = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!mark[i]) continue;
+      mark[i] = 0;
+      if (awake[i]) {
+        for (int p = rows[i]; p < rows[i + 1]; ++p) act[na++] = p;
+      } else {
+        for (int p = rows[i]; p < rows[i + 1]; ++p) {
+          act[na] = p;
+          na += awake[pj[p]] != 0;
+        }
+      }
+    }
+    active_pairs_.resize(na);
+  }
+  // Their grains side by side: the sweep of find_contacts reads them without indirection.
+  active_ij_.resize(2 * active_pairs_.size());
+  for (std::size_t k = 0; k < active_pairs_.size(); ++k) {
+    active_ij_[2 * k] = pair_i_[active_pairs_[k]];
+    active_ij_[2 * k + 1] = pair_j_[active_pairs_[k]];
   }
   awake_list_.clear();
   for (std::size_t i = 0; i < size(); ++i) if (awake_[i]) awake_list_.push_back(int(i));
@@ -379,18 +568,27 @@ int DemWorld::find_contacts() {
     contact_dy_.resize(active_pairs_.size());
     contact_dz_.resize(active_pairs_.size());
   }
-  int* out = contact_pairs_.data();
-  int* out_i = contact_i_.data();
-  int* out_j = contact_j_.data();
-  double* out_dx = contact_dx_.data();
-  double* out_dy = contact_dy_.data();
-  double* out_dz = contact_dz_.data();
+  // Local restrict pointers: the char and float stores below would otherwise make the
+  // compiler reload every member array's data pointer in each iteration.
+  int* __restrict out = contact_pairs_.data();
+  int* __restrict out_i = contact_i_.data();
+  int* __restrict out_j = contact_j_.data();
+  double* __restrict out_dx = contact_dx_.data();
+  double* __restrict out_dy = contact_dy_.data();
+  double* __restrict out_dz = contact_dz_.data();
+  const int* __restrict active = active_pairs_.data();
+  const int* __restrict ij = active_ij_.data();
+  const GrainPos* __restrict pos = pos_.data();
+  char* __restrict touch = touch_.data();
+  float* __restrict hist = hist_.data();
   int nc = 0;
   for (int k = 0; k < na; ++k) {
-    const int p = active_pairs_[k];
-    const int i = pair_i_[p], j = pair_j_[p];
-    const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
-    const double rs = r_[i] + r_[j];
+    const int p = active[k];
+    const int i = ij[2 * std::size_t(k)], j = ij[2 * std::size_t(k) + 1];
+    const GrainPos& a = pos[i];
+    const GrainPos& b = pos[j];
+    const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+    const double rs = a.r + b.r;
     const double d2 = dx * dx + dy * dy + dz * dz;
     const bool in = (d2 < rs * rs) & (d2 != 0.0);
     // Written for every pair, kept (nc advances) for those in contact: no branch.
@@ -401,11 +599,11 @@ int DemWorld::find_contacts() {
     out_dy[nc] = dy;
     out_dz[nc] = dz;
     nc += in;
-    if (touch_[p] & !in) {  // clear once when the contact opens
-      float* h = &hist_[std::size_t(p) * kHist];
+    if (touch[p] & !in) {  // clear once when the contact opens
+      float* h = &hist[std::size_t(p) * kHist];
       for (int c = 0; c < kHist; ++c) h[c] = 0.0f;
     }
-    touch_[p] = char(in);
+    touch[p] = char(in);
   }
   return nc;
 }
@@ -550,19 +748,21 @@ void DemWorld::gather_block(int k0, int nb, ContactBlock& b) const {
     b.dx[k] = contact_dx_[std::size_t(k0 + k)];
     b.dy[k] = contact_dy_[std::size_t(k0 + k)];
     b.dz[k] = contact_dz_[std::size_t(k0 + k)];
-    const double ri = r_[i], rj = r_[j];
+    const GrainKin& gi = kin_[i];
+    const GrainKin& gj = kin_[j];
+    const double ri = gi.r, rj = gj.r;
     const double rs = ri + rj;
     b.rs[k] = rs;
     b.ri[k] = ri;
     b.rj[k] = rj;
     b.reff[k] = kOneSize ? 0.5 * r_[0] : ri * rj / rs;
-    b.meff[k] = kOneSize ? 0.5 / inv_m_[0] : 1.0 / (inv_m_[i] + inv_m_[j]);
+    b.meff[k] = kOneSize ? 0.5 / inv_m_[0] : 1.0 / (gi.inv_m + gj.inv_m);
     // Contact velocities: the half-step velocities (see predict_velocities).
-    b.dvx[k] = pvx_[i] - pvx_[j];
-    b.dvy[k] = pvy_[i] - pvy_[j];
-    b.dvz[k] = pvz_[i] - pvz_[j];
-    const double wix = pwx_[i], wiy = pwy_[i], wiz = pwz_[i];
-    const double wjx = pwx_[j], wjy = pwy_[j], wjz = pwz_[j];
+    b.dvx[k] = gi.vx - gj.vx;
+    b.dvy[k] = gi.vy - gj.vy;
+    b.dvz[k] = gi.vz - gj.vz;
+    const double wix = gi.wx, wiy = gi.wy, wiz = gi.wz;
+    const double wjx = gj.wx, wjy = gj.wy, wjz = gj.wz;
     b.wsx[k] = ri * wix + rj * wjx;
     b.wsy[k] = ri * wiy + rj * wjy;
     b.wsz[k] = ri * wiz + rj * wjz;
@@ -597,6 +797,9 @@ void DemWorld::pair_forces(double dt) {
 template <bool kOneSize>
 void DemWorld::pair_forces(double dt) {
   const int nc = find_contacts();
+  timers_.awake_visits += long(awake_list_.size());
+  timers_.pair_visits += long(active_pairs_.size());
+  timers_.contact_visits += nc;
   const int* cp = contact_pairs_.data();
   const ContactLaw law = pair_law_;
   const int nblocks = (nc + kBlock - 1) / kBlock;
@@ -611,10 +814,12 @@ void DemWorld::pair_forces(double dt) {
         float* h = &hist_[std::size_t(p) * kHist];
         for (int c = 0; c < kHist; ++c) h[c] = float(b.h[c][k]);
         const int i = contact_i_[std::size_t(k0 + k)], j = contact_j_[std::size_t(k0 + k)];
-        fx_[i] += b.fx[k]; fy_[i] += b.fy[k]; fz_[i] += b.fz[k];
-        tx_[i] += b.tix[k]; ty_[i] += b.tiy[k]; tz_[i] += b.tiz[k];
-        fx_[j] -= b.fx[k]; fy_[j] -= b.fy[k]; fz_[j] -= b.fz[k];
-        tx_[j] += b.tjx[k]; ty_[j] += b.tjy[k]; tz_[j] += b.tjz[k];
+        GrainLoad& li = load_[i];
+        li.fx += b.fx[k]; li.fy += b.fy[k]; li.fz += b.fz[k];
+        li.tx += b.tix[k]; li.ty += b.tiy[k]; li.tz += b.tiz[k];
+        GrainLoad& lj = load_[j];
+        lj.fx -= b.fx[k]; lj.fy -= b.fy[k]; lj.fz -= b.fz[k];
+        lj.tx += b.tjx[k]; lj.ty += b.tjy[k]; lj.tz += b.tjz[k];
       }
     }
     return;
@@ -657,12 +862,14 @@ void DemWorld::wall_forces(double dt) {
                                  y_[i] - box_.y_min, box_.y_max - y_[i]};
     if (dist[0] >= r && dist[1] >= r && dist[2] >= r && dist[3] >= r && dist[4] >= r &&
         !wall_touch_[i]) {  // the common case: far from every wall, history already clear
-      fx_[i] = fy_[i] = fz_[i] = tx_[i] = ty_[i] = tz_[i] = 0.0;
+      GrainLoad& l = load_[i];
+      l.fx = l.fy = l.fz = l.tx = l.ty = l.tz = 0.0;
       continue;
     }
     wall_touch_[i] = 0;
-    const double vi[3] = {pvx_[i], pvy_[i], pvz_[i]};  // as in pair_forces
-    const double wi[3] = {pwx_[i], pwy_[i], pwz_[i]};
+    const GrainKin& q = kin_[i];
+    const double vi[3] = {q.vx, q.vy, q.vz};  // as in pair_forces
+    const double wi[3] = {q.wx, q.wy, q.wz};
     static constexpr double normals[kWalls][3] = {
         {0, 0, 1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
     for (int w = 0; w < kWalls; ++w) {
@@ -690,8 +897,9 @@ void DemWorld::wall_forces(double dt) {
         e[3 + c] += -r * nxf[c] + mr[c];
       }
     }
-    fx_[i] = e[0]; fy_[i] = e[1]; fz_[i] = e[2];
-    tx_[i] = e[3]; ty_[i] = e[4]; tz_[i] = e[5];
+    GrainLoad& l = load_[i];
+    l.fx = e[0]; l.fy = e[1]; l.fz = e[2];
+    l.tx = e[3]; l.ty = e[4]; l.tz = e[5];
   }
 }
 
@@ -790,8 +998,9 @@ void DemWorld::body_forces(double dt) {
       nw = dn > 0.0 ? Vec3(nw / dn) : Vec3(rot.col(2));
       const double n[3] = {nw.x(), nw.y(), nw.z()};
       // Particle surface velocity at the contact minus the body's velocity there.
-      const Vec3 wp(pwx_[i], pwy_[i], pwz_[i]);
-      const Vec3 vp = Vec3(pvx_[i], pvy_[i], pvz_[i]) - r * wp.cross(nw);
+      const GrainKin& q = kin_[i];
+      const Vec3 wp(q.wx, q.wy, q.wz);
+      const Vec3 vp = Vec3(q.vx, q.vy, q.vz) - r * wp.cross(nw);
       const Vec3 vbody = vb + wb.cross(qw - org);
       const double vr[3] = {vp.x() - vbody.x(), vp.y() - vbody.y(), vp.z() - vbody.z()};
       float scratch[3] = {0.0f, 0.0f, 0.0f};  // secondary contacts: no history
@@ -800,8 +1009,9 @@ void DemWorld::body_forces(double dt) {
       const Vec3 fv(f[0], f[1], f[2]);
       const Vec3 tp = (-r * nw).cross(fv);
       // Written by this particle only: no race.
-      fx_[i] += f[0]; fy_[i] += f[1]; fz_[i] += f[2];
-      tx_[i] += tp[0]; ty_[i] += tp[1]; tz_[i] += tp[2];
+      GrainLoad& l = load_[i];
+      l.fx += f[0]; l.fy += f[1]; l.fz += f[2];
+      l.tx += tp[0]; l.ty += tp[1]; l.tz += tp[2];
       const Vec3 tb = (qw - org).cross(-fv);
       for (int c = 0; c < 3; ++c) { out[c] -= f[c]; out[3 + c] += tb[c]; }
     }
@@ -824,7 +1034,8 @@ void DemWorld::gather() {
 #pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
-    double f[3] = {fx_[i], fy_[i], fz_[i]}, t[3] = {tx_[i], ty_[i], tz_[i]};
+    GrainLoad& l = load_[i];
+    double f[3] = {l.fx, l.fy, l.fz}, t[3] = {l.tx, l.ty, l.tz};
     for (int a = col_start_[i]; a < col_start_[i + 1]; ++a) {
       const int p = col_pair_[a];
       if (!touch_[p]) continue;
@@ -840,8 +1051,8 @@ void DemWorld::gather() {
         t[c] += pti_[3 * std::size_t(p) + c];
       }
     }
-    fx_[i] = f[0]; fy_[i] = f[1]; fz_[i] = f[2];
-    tx_[i] = t[0]; ty_[i] = t[1]; tz_[i] = t[2];
+    l.fx = f[0]; l.fy = f[1]; l.fz = f[2];
+    l.tx = t[0]; l.ty = t[1]; l.tz = t[2];
   }
 }
 
@@ -875,12 +1086,9 @@ void DemWorld::predict_velocities(double /*dt*/) {
 #pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
-    pvx_[i] = vx_[i];
-    pvy_[i] = vy_[i];
-    pvz_[i] = vz_[i];
-    pwx_[i] = wx_[i];
-    pwy_[i] = wy_[i];
-    pwz_[i] = wz_[i];
+    GrainKin& q = kin_[i];
+    q.vx = vx_[i]; q.vy = vy_[i]; q.vz = vz_[i];
+    q.wx = wx_[i]; q.wy = wy_[i]; q.wz = wz_[i];
   }
 }
 
@@ -893,19 +1101,23 @@ void DemWorld::kick_drift(double dt) {
 #pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
-    const double ax = h * (fx_[i] * inv_m_[i] + g.x());
-    const double ay = h * (fy_[i] * inv_m_[i] + g.y());
-    const double az = h * (fz_[i] * inv_m_[i] + g.z());
-    const double bx = h * tx_[i] * inv_i_[i];
-    const double by = h * ty_[i] * inv_i_[i];
-    const double bz = h * tz_[i] * inv_i_[i];
+    const GrainLoad& l = load_[i];
+    const double ax = h * (l.fx * l.inv_m + g.x());
+    const double ay = h * (l.fy * l.inv_m + g.y());
+    const double az = h * (l.fz * l.inv_m + g.z());
+    const double bx = h * l.tx * l.inv_i;
+    const double by = h * l.ty * l.inv_i;
+    const double bz = h * l.tz * l.inv_i;
     vx_[i] += ax; vy_[i] += ay; vz_[i] += az;
     wx_[i] += bx; wy_[i] += by; wz_[i] += bz;
     x_[i] += dt * vx_[i];
     y_[i] += dt * vy_[i];
     z_[i] += dt * vz_[i];
-    pvx_[i] = vx_[i]; pvy_[i] = vy_[i]; pvz_[i] = vz_[i];
-    pwx_[i] = wx_[i]; pwy_[i] = wy_[i]; pwz_[i] = wz_[i];
+    GrainKin& q = kin_[i];
+    q.vx = vx_[i]; q.vy = vy_[i]; q.vz = vz_[i];
+    q.wx = wx_[i]; q.wy = wy_[i]; q.wz = wz_[i];
+    GrainPos& o = pos_[i];
+    o.x = x_[i]; o.y = y_[i]; o.z = z_[i];
   }
 }
 
@@ -916,12 +1128,13 @@ void DemWorld::kick(double dt) {
 #pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
-    vx_[i] += h * (fx_[i] * inv_m_[i] + g.x());
-    vy_[i] += h * (fy_[i] * inv_m_[i] + g.y());
-    vz_[i] += h * (fz_[i] * inv_m_[i] + g.z());
-    wx_[i] += h * tx_[i] * inv_i_[i];
-    wy_[i] += h * ty_[i] * inv_i_[i];
-    wz_[i] += h * tz_[i] * inv_i_[i];
+    const GrainLoad& l = load_[i];
+    vx_[i] += h * (l.fx * l.inv_m + g.x());
+    vy_[i] += h * (l.fy * l.inv_m + g.y());
+    vz_[i] += h * (l.fz * l.inv_m + g.z());
+    wx_[i] += h * l.tx * l.inv_i;
+    wy_[i] += h * l.ty * l.inv_i;
+    wz_[i] += h * l.tz * l.inv_i;
   }
 }
 
@@ -979,23 +1192,38 @@ void DemWorld::bookkeeping(double elapsed_s) {
     quiet_s_[sl] = 0.0f;
     ++changed;
   }
-  // Sleepers near the body wake.
+  // Sleepers near the body wake. Only the grid cells around the body's box are visited: a
+  // sleeper is within skin/2 of where the last list build put it in the grid (it was
+  // checked every step while it moved), and cell_of clamps both the grains and the corners.
   if (!tri_.empty()) {
-    for (int i = 0; i < n; ++i) {
-      if (awake_[i] || awake_next_[i] || fixed_[i] || !near_body(i)) continue;
-      awake_next_[i] = 1;
-      quiet_s_[i] = 0.0f;
-      ++changed;
-    }
+    const double m = r_max_ + (set_.wake_margin_m > 0.0 ? set_.wake_margin_m : 3.0 * r_max_) +
+                     0.5 * skin_;
+    int a0, b0, c0, a1, b1, c1;
+    cell_of(body_world_lo_.x() - m, body_world_lo_.y() - m, body_world_lo_.z() - m, a0, b0, c0);
+    cell_of(body_world_hi_.x() + m, body_world_hi_.y() + m, body_world_hi_.z() + m, a1, b1, c1);
+    for (int c = c0; c <= c1; ++c)
+      for (int b = b0; b <= b1; ++b)
+        for (int a = a0; a <= a1; ++a) {
+          const int cell = (c * gy_ + b) * gx_ + a;
+          for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+            const int i = cell_items_[k];
+            if (awake_[i] || awake_next_[i] || fixed_[i] || !near_body(std::size_t(i))) continue;
+            awake_next_[i] = 1;
+            quiet_s_[i] = 0.0f;
+            ++changed;
+          }
+        }
   }
   if (changed == 0) return;
   for (int i = 0; i < n; ++i) {
     if (awake_[i] != awake_next_[i]) {  // asleep: at rest; woken: starts without force
       if (awake_[i]) {
         vx_[i] = vy_[i] = vz_[i] = wx_[i] = wy_[i] = wz_[i] = 0.0;
-        pvx_[i] = pvy_[i] = pvz_[i] = pwx_[i] = pwy_[i] = pwz_[i] = 0.0;
+        GrainKin& q = kin_[i];
+        q.vx = q.vy = q.vz = q.wx = q.wy = q.wz = 0.0;
       }
-      fx_[i] = fy_[i] = fz_[i] = tx_[i] = ty_[i] = tz_[i] = 0.0;
+      GrainLoad& l = load_[i];
+      l.fx = l.fy = l.fz = l.tx = l.ty = l.tz = 0.0;
     }
     awake_[i] = awake_next_[i];
   }
@@ -1112,7 +1340,10 @@ std::uint64_t DemWorld::state_hash() const {
 
 void DemWorld::wake_all() {
   for (std::size_t i = 0; i < size(); ++i) {
-    if (!awake_[i]) fx_[i] = fy_[i] = fz_[i] = tx_[i] = ty_[i] = tz_[i] = 0.0;
+    if (!awake_[i]) {
+      GrainLoad& l = load_[i];
+      l.fx = l.fy = l.fz = l.tx = l.ty = l.tz = 0.0;
+    }
     awake_[i] = fixed_[i] ? 0 : 1;
   }
   std::fill(quiet_s_.begin(), quiet_s_.end(), 0.0f);
@@ -1122,9 +1353,9 @@ void DemWorld::wake_all() {
 
 void DemWorld::sleep_all() {
   std::fill(awake_.begin(), awake_.end(), char(0));
-  for (auto* a : {&vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_, &ty_, &tz_, &pvx_,
-                  &pvy_, &pvz_, &pwx_, &pwy_, &pwz_})
-    std::fill(a->begin(), a->end(), 0.0);
+  for (auto* a : {&vx_, &vy_, &vz_, &wx_, &wy_, &wz_}) std::fill(a->begin(), a->end(), 0.0);
+  for (GrainLoad& l : load_) l.fx = l.fy = l.fz = l.tx = l.ty = l.tz = 0.0;
+  refresh_packed();
   active_dirty_ = true;
   rebuild_active_pairs();
 }
@@ -1134,6 +1365,7 @@ void DemWorld::translate(const Vec3& d) {
     x_[i] += d.x(); y_[i] += d.y(); z_[i] += d.z();
     x0_[i] += d.x(); y0_[i] += d.y(); z0_[i] += d.z();
   }
+  refresh_packed();
   box_.x_min += d.x(); box_.x_max += d.x();
   box_.y_min += d.y(); box_.y_max += d.y();
   box_.z_floor += d.z(); box_.z_ceiling += d.z();
@@ -1143,10 +1375,9 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
   std::size_t w = 0;
   for (std::size_t i = 0; i < size(); ++i) {
     if (remove[i]) continue;
-    for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_,
-                    &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_, &pvx_, &pvy_, &pvz_,
-                    &pwx_, &pwy_, &pwz_})
+    for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
       (*a)[w] = (*a)[i];
+    load_[w] = load_[i];
     awake_[w] = awake_[i];
     fixed_[w] = fixed_[i];
     quiet_s_[w] = quiet_s_[i];
@@ -1154,10 +1385,9 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
       wall_hist_[w * kWalls * kHist + c] = wall_hist_[i * kWalls * kHist + c];
     ++w;
   }
-  for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_,
-                  &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_, &pvx_, &pvy_, &pvz_,
-                    &pwx_, &pwy_, &pwz_})
+  for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
     a->resize(w);
+  load_.resize(w);
   awake_.resize(w);
   fixed_.resize(w);
   awake_next_ = awake_;
@@ -1184,10 +1414,9 @@ void DemWorld::sort_spatially() {
     for (int k = 0; k < n; ++k)
       for (int c = 0; c < width; ++c) v[std::size_t(k) * width + c] = copy[std::size_t(order[k]) * width + c];
   };
-  for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &fx_, &fy_, &fz_, &tx_,
-                  &ty_, &tz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_, &pvx_, &pvy_, &pvz_,
-                    &pwx_, &pwy_, &pwz_})
+  for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
     permute(*a, 1);
+  permute(load_, 1);
   permute(awake_, 1);
   permute(fixed_, 1);
   permute(quiet_s_, 1);
@@ -1273,8 +1502,9 @@ void DemWorld::read_state(std::istream& in) {
     inv_i_[i] = 1.0 / (0.4 * m * r * r);
     r_max_ = std::max(r_max_, r); r_min_ = std::min(r_min_, r);
   }
-  for (auto* a : {&fx_, &fy_, &fz_, &tx_, &ty_, &tz_}) a->assign(n, 0.0);
-  pvx_ = vx_; pvy_ = vy_; pvz_ = vz_; pwx_ = wx_; pwy_ = wy_; pwz_ = wz_;
+  load_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    load_[i] = GrainLoad{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, inv_m_[i], inv_i_[i]};
   x0_ = x_; y0_ = y_; z0_ = z_;
   awake_next_ = awake_;
   fixed_.assign(n, 0);

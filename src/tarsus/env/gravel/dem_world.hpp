@@ -19,6 +19,7 @@
 // kick → bookkeeping (sleep/wake).
 #include <cstdint>
 #include <iosfwd>
+#include <utility>
 #include <vector>
 
 #include "tarsus/core/vec.hpp"
@@ -46,7 +47,10 @@ struct DemBox {
 };
 
 struct DemSettings {
-  double skin_m = 0.0;  // Verlet skin; 0 → 0.4 × largest diameter
+  double skin_m = 0.0;  // Verlet skin; 0 → 0.2 × largest diameter
+  // List builds that only search around the grains that moved since the last one (the
+  // result is bit-identical to a full build; false forces full builds, for tests).
+  bool incremental_lists = true;
   Vec3 gravity_mps2 = Vec3(0.0, 0.0, -9.81);
   bool sleep = false;             // freeze slow particles far from the body
   double sleep_speed_mps = 0.004;  // |v| and |ω|·r below this count as quiet
@@ -68,7 +72,9 @@ struct DemSettings {
 struct DemTimers {
   double neighbours_s = 0, pairs_s = 0, walls_body_s = 0, gather_integrate_s = 0,
          bookkeeping_s = 0;
-  long steps = 0, list_builds = 0;
+  long steps = 0, list_builds = 0, incremental_builds = 0;
+  // Sums over the force evaluations: awake grains, active pairs swept, pairs in contact.
+  long awake_visits = 0, pair_visits = 0, contact_visits = 0;
 };
 
 struct ContactBlock;  // dem_world.cpp: scratch of one block of pair contacts
@@ -160,6 +166,8 @@ class DemWorld {
   void clear_pairs();
   bool list_needs_rebuild() const;
   void build_neighbour_list();
+  bool incremental_rows();
+  void finish_list();
   void rebuild_active_pairs();
   void kick_drift(double dt);
   void compute_forces(double dt, bool predicted);
@@ -188,10 +196,20 @@ class DemWorld {
 
   // Particles (n each).
   std::vector<double> x_, y_, z_, vx_, vy_, vz_, wx_, wy_, wz_;
-  std::vector<double> fx_, fy_, fz_, tx_, ty_, tz_;  // contact force and torque
-  // Velocities the contact kernels use: the half-step velocities (awake grains; sleepers:
-  // v = 0), copied once per step (no extrapolation, see predict_velocities).
-  std::vector<double> pvx_, pvy_, pvz_, pwx_, pwy_, pwz_;
+  // Contact force and torque with 1/m and 1/I (one cache line per grain: the scatter of a
+  // contact and the kicks touch one line, not six).
+  struct alignas(64) GrainLoad { double fx, fy, fz, tx, ty, tz, inv_m, inv_i; };
+  std::vector<GrainLoad> load_;
+  // Packed copies of what the contact sweep and gather read per grain (one cache line, not
+  // one per array): position and radius; the velocities the contact kernels use (the
+  // half-step velocities: awake grains, copied once per step with no extrapolation, see
+  // predict_velocities; sleepers v = 0), radius and 1/m. Awake grains are refreshed by the
+  // integration, every grain by each list build (and translate()).
+  struct alignas(32) GrainPos { double x, y, z, r; };
+  struct alignas(64) GrainKin { double vx, vy, vz, wx, wy, wz, r, inv_m; };
+  std::vector<GrainPos> pos_;
+  std::vector<GrainKin> kin_;
+  void refresh_packed();
   std::vector<char> wall_touch_;  // (n) touched a wall last step (history to clear)
   std::vector<double> r_, inv_m_, inv_i_;
   std::vector<double> x0_, y0_, z0_;  // positions at the last list build
@@ -214,10 +232,18 @@ class DemWorld {
   std::vector<int> old_row_start_, old_pair_j_;
   std::vector<float> old_hist_;
   std::vector<int> row_count_;
+  // Incremental builds: valid after a build until grains are added, removed or reordered.
+  bool incremental_ok_ = false;
+  double list_skin_ = 0.0, list_cell_ = 0.0;
+  std::vector<char> moved_;
+  std::vector<std::pair<int, int>> fresh_;
+  std::vector<int> fresh_start_, fresh_j_;
   // (P × 3) force on i, torque on i, torque on j: threaded pair pass only, valid where touch_
   std::vector<double> pf_, pti_, ptj_;
   std::vector<char> touch_;  // (P) in contact last time it was evaluated
   std::vector<int> active_pairs_;
+  std::vector<int> active_ij_;  // (2 × active) i, j of each active pair
+  std::vector<char> row_mark_;  // (n) scratch of rebuild_active_pairs, left all zero
   std::vector<int> contact_pairs_;  // active pairs in contact this step (scratch)
   std::vector<int> contact_i_, contact_j_;  // their grains
   std::vector<double> contact_dx_, contact_dy_, contact_dz_;  // x_i − x_j

@@ -16,7 +16,7 @@ struct BedBenchmarkOptions {
   double simulated_s = 1.0;
   double dt_s = 2e-5;
   bool sleep = true;  // our speed lever; false = every grain integrated every step
-  double skin_m = 0.0;  // Verlet skin; 0 = DemWorld default (0.8 r)
+  double skin_m = 0.0;  // Verlet skin; 0 = DemWorld default (0.4 r)
 };
 struct BedBenchmarkResult {
   std::size_t particles = 0;
