@@ -45,9 +45,6 @@ DemWorld::DemWorld(const DemMaterial& material, const DemBox& box, const DemSett
 
 int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
   const double m = mat_.density_kg_per_m3 * 4.0 / 3.0 * kPi * radius_m * radius_m * radius_m;
-  x_.push_back(p.x()); y_.push_back(p.y()); z_.push_back(p.z());
-  vx_.push_back(v.x()); vy_.push_back(v.y()); vz_.push_back(v.z());
-  for (auto* a : {&wx_, &wy_, &wz_}) a->push_back(0.0);
   x0_.push_back(p.x()); y0_.push_back(p.y()); z0_.push_back(p.z());
   r_.push_back(radius_m);
   inv_m_.push_back(1.0 / m);
@@ -67,16 +64,16 @@ int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
   // Keep the contact history of the grains already there (a pour adds grains to a heap
   // whose springs must survive): the new grain gets an empty row, the list is rebuilt at
   // the next step and merges the old rows. Forces of the others stay valid.
-  if (row_start_.size() == x_.size()) {
+  if (row_start_.size() == size()) {
     row_start_.push_back(row_start_.back());
     list_valid_ = false;
     incremental_ok_ = false;  // the new grain has no pairs yet: the next build is full
     active_dirty_ = true;
-    awake_list_.push_back(int(x_.size() - 1));
+    awake_list_.push_back(int(size() - 1));
   } else {
     clear_pairs();
   }
-  return int(x_.size() - 1);
+  return int(size() - 1);
 }
 
 int DemWorld::add_fixed_particle(const Vec3& p, double radius_m) {
@@ -90,10 +87,10 @@ int DemWorld::add_fixed_particle(const Vec3& p, double radius_m) {
 }
 
 void DemWorld::set_velocity(std::size_t i, const Vec3& v) {
-  vx_[i] = v.x(); vy_[i] = v.y(); vz_[i] = v.z();
+  kin_[i].vx = v.x(); kin_[i].vy = v.y(); kin_[i].vz = v.z();
 }
 void DemWorld::set_angular_velocity(std::size_t i, const Vec3& w) {
-  wx_[i] = w.x(); wy_[i] = w.y(); wz_[i] = w.z();
+  kin_[i].wx = w.x(); kin_[i].wy = w.y(); kin_[i].wz = w.z();
 }
 
 double DemWorld::rayleigh_time_s() const {
@@ -224,9 +221,9 @@ void DemWorld::update_body_bounds() {
 bool DemWorld::near_body(std::size_t i) const {
   if (tri_.empty()) return false;
   const double m = r_[i] + (set_.wake_margin_m > 0.0 ? set_.wake_margin_m : 3.0 * r_max_);
-  return x_[i] > body_world_lo_.x() - m && x_[i] < body_world_hi_.x() + m &&
-         y_[i] > body_world_lo_.y() - m && y_[i] < body_world_hi_.y() + m &&
-         z_[i] > body_world_lo_.z() - m && z_[i] < body_world_hi_.z() + m;
+  return pos_[i].x > body_world_lo_.x() - m && pos_[i].x < body_world_hi_.x() + m &&
+         pos_[i].y > body_world_lo_.y() - m && pos_[i].y < body_world_hi_.y() + m &&
+         pos_[i].z > body_world_lo_.z() - m && pos_[i].z < body_world_hi_.z() + m;
 }
 
 // ---- neighbour list -------------------------------------------------------------------
@@ -245,7 +242,7 @@ bool DemWorld::list_needs_rebuild() const {
 #pragma omp parallel for schedule(static) reduction(max : over) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
-    const double dx = x_[i] - x0_[i], dy = y_[i] - y0_[i], dz = z_[i] - z0_[i];
+    const double dx = pos_[i].x - x0_[i], dy = pos_[i].y - y0_[i], dz = pos_[i].z - z0_[i];
     if (dx * dx + dy * dy + dz * dz > lim) over = 1;
   }
   return over != 0;
@@ -267,14 +264,13 @@ void DemWorld::build_neighbour_list() {
   const double cz_w = (box_.z_ceiling - box_.z_floor) / gz_;
   cell_ = std::min({cx_w, cy_w, cz_w});
   const std::size_t ncell = std::size_t(gx_) * gy_ * gz_;
-  refresh_packed();
 
   // Counting sort of particles into cells.
   particle_cell_.resize(n);
   cell_start_.assign(ncell + 1, 0);
   for (int i = 0; i < n; ++i) {
     int a, b, c;
-    cell_of(x_[i], y_[i], z_[i], a, b, c);
+    cell_of(pos_[i].x, pos_[i].y, pos_[i].z, a, b, c);
     particle_cell_[i] = (c * gy_ + b) * gx_ + a;
     ++cell_start_[particle_cell_[i] + 1];
   }
@@ -317,7 +313,7 @@ void DemWorld::build_neighbour_list() {
           for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
             const int j = cell_items_[k];
             if (j <= i) continue;
-            const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
+            const double dx = pos_[i].x - pos_[j].x, dy = pos_[i].y - pos_[j].y, dz = pos_[i].z - pos_[j].z;
             const double cut = r_[i] + r_[j] + skin_;
             if (dx * dx + dy * dy + dz * dz < cut * cut) on_pair(j);
           }
@@ -360,7 +356,7 @@ void DemWorld::build_neighbour_list() {
         }
       }
     }
-    x0_[i] = x_[i]; y0_[i] = y_[i]; z0_[i] = z_[i];
+    x0_[i] = pos_[i].x; y0_[i] = pos_[i].y; z0_[i] = pos_[i].z;
   }
   finish_list();
 }
@@ -397,7 +393,7 @@ bool DemWorld::incremental_rows() {
   moved_.assign(n, 0);
   int nmoved = 0;
   for (int i = 0; i < n; ++i) {
-    const bool m = x_[i] != x0_[i] || y_[i] != y0_[i] || z_[i] != z0_[i];
+    const bool m = pos_[i].x != x0_[i] || pos_[i].y != y0_[i] || pos_[i].z != z0_[i];
     moved_[i] = char(m);
     nmoved += m;
   }
@@ -422,7 +418,7 @@ bool DemWorld::incremental_rows() {
           for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
             const int j = cell_items_[k];
             if (j == m || (moved_[j] && j < m)) continue;
-            const double dx = x_[m] - x_[j], dy = y_[m] - y_[j], dz = z_[m] - z_[j];
+            const double dx = pos_[m].x - pos_[j].x, dy = pos_[m].y - pos_[j].y, dz = pos_[m].z - pos_[j].z;
             const double cut = r_[m] + r_[j] + skin_;
             if (dx * dx + dy * dy + dz * dz < cut * cut)
               fresh_.push_back(m < j ? std::pair<int, int>{m, j} : std::pair<int, int>{j, m});
@@ -480,19 +476,9 @@ bool DemWorld::incremental_rows() {
       }
     }
     for (int p = row_start_[i]; p < row_start_[i + 1]; ++p) pair_i_[p] = i;
-    if (moved_[i]) { x0_[i] = x_[i]; y0_[i] = y_[i]; z0_[i] = z_[i]; }
+    if (moved_[i]) { x0_[i] = pos_[i].x; y0_[i] = pos_[i].y; z0_[i] = pos_[i].z; }
   }
   return true;
-}
-
-void DemWorld::refresh_packed() {
-  const std::size_t n = size();
-  pos_.resize(n);
-  kin_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    pos_[i] = GrainPos{x_[i], y_[i], z_[i], r_[i]};
-    kin_[i] = GrainKin{vx_[i], vy_[i], vz_[i], wx_[i], wy_[i], wz_[i], r_[i], inv_m_[i]};
-  }
 }
 
 // The pairs with at least one awake grain, in pair order. O(n + pairs of awake grains): only
@@ -757,7 +743,7 @@ void DemWorld::gather_block(int k0, int nb, ContactBlock& b) const {
     b.rj[k] = rj;
     b.reff[k] = kOneSize ? 0.5 * r_[0] : ri * rj / rs;
     b.meff[k] = kOneSize ? 0.5 / inv_m_[0] : 1.0 / (gi.inv_m + gj.inv_m);
-    // Contact velocities: the half-step velocities (see predict_velocities).
+    // Contact velocities: the half-step velocities (see kick_drift).
     b.dvx[k] = gi.vx - gj.vx;
     b.dvy[k] = gi.vy - gj.vy;
     b.dvz[k] = gi.vz - gj.vz;
@@ -858,8 +844,8 @@ void DemWorld::wall_forces(double dt) {
     const double r = r_[i];
     double e[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     // Distance from each wall along its inward normal.
-    const double dist[kWalls] = {z_[i] - box_.z_floor, x_[i] - box_.x_min, box_.x_max - x_[i],
-                                 y_[i] - box_.y_min, box_.y_max - y_[i]};
+    const double dist[kWalls] = {pos_[i].z - box_.z_floor, pos_[i].x - box_.x_min, box_.x_max - pos_[i].x,
+                                 pos_[i].y - box_.y_min, box_.y_max - pos_[i].y};
     if (dist[0] >= r && dist[1] >= r && dist[2] >= r && dist[3] >= r && dist[4] >= r &&
         !wall_touch_[i]) {  // the common case: far from every wall, history already clear
       GrainLoad& l = load_[i];
@@ -911,9 +897,9 @@ void DemWorld::body_forces(double dt) {
   candidates_.clear();
   for (int i : awake_list_) {
     const double r = r_[i];
-    if (x_[i] > body_world_lo_.x() - r && x_[i] < body_world_hi_.x() + r &&
-        y_[i] > body_world_lo_.y() - r && y_[i] < body_world_hi_.y() + r &&
-        z_[i] > body_world_lo_.z() - r && z_[i] < body_world_hi_.z() + r)
+    if (pos_[i].x > body_world_lo_.x() - r && pos_[i].x < body_world_hi_.x() + r &&
+        pos_[i].y > body_world_lo_.y() - r && pos_[i].y < body_world_hi_.y() + r &&
+        pos_[i].z > body_world_lo_.z() - r && pos_[i].z < body_world_hi_.z() + r)
       candidates_.push_back(i);
   }
   const int nc = int(candidates_.size());
@@ -927,7 +913,7 @@ void DemWorld::body_forces(double dt) {
   for (int k = 0; k < nc; ++k) {
     const int i = candidates_[k];
     const double r = r_[i];
-    const Vec3 pw(x_[i], y_[i], z_[i]);
+    const Vec3 pw(pos_[i].x, pos_[i].y, pos_[i].z);
     const Vec3 pl = rot.transpose() * (pw - org);
     const Vec3 g = (pl - bgrid_lo_) / bcell_;
     const int cx = int(std::floor(g.x())), cy = int(std::floor(g.y())), cz = int(std::floor(g.z()));
@@ -1056,13 +1042,12 @@ void DemWorld::gather() {
   }
 }
 
-void DemWorld::compute_forces(double dt, bool predicted) {
+void DemWorld::compute_forces(double dt) {
   auto t0 = Clock::now();
   if (list_needs_rebuild()) build_neighbour_list();
   if (active_dirty_) rebuild_active_pairs();
   timers_.neighbours_s += since(t0);
   t0 = Clock::now();
-  if (!predicted) predict_velocities(dt);
   wall_forces(dt);  // walls, then body, set f and t of the awake grains
   body_forces(dt);
   timers_.walls_body_s += since(t0);
@@ -1075,25 +1060,15 @@ void DemWorld::compute_forces(double dt, bool predicted) {
 // ---- integration --------------------------------------------------------------------
 
 // The contact kernels use the half-step velocity of velocity Verlet (after the first kick),
-// as LIGGGHTS nve/sphere does. It is NOT extrapolated to the end of the step with last
-// step's acceleration (v + ½dt·a, as before 2026-12-12): that explicit extrapolation of the
-// damping force made the heavily damped tangential/rotational mode of a loaded contact
-// (rotational inertia 0.4·m·r²) unstable: at t_c/12 a sphere held by friction under 7 N
-// slid away and a bed at rest under its own weight boiled at 14 mm/s (docs/gravel.md, Time
-// step). The restitution of a bounce hardly changes (−7.2 % instead of −6.1 % at t_c/12).
-void DemWorld::predict_velocities(double /*dt*/) {
-  const int na = int(awake_list_.size());
-#pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
-  for (int k = 0; k < na; ++k) {
-    const int i = awake_list_[k];
-    GrainKin& q = kin_[i];
-    q.vx = vx_[i]; q.vy = vy_[i]; q.vz = vz_[i];
-    q.wx = wx_[i]; q.wy = wy_[i]; q.wz = wz_[i];
-  }
-}
-
-// Half kick, drift, and the contact velocities (the half-step velocities, as
-// predict_velocities copies them).
+// as LIGGGHTS nve/sphere does: the velocity as kick_drift leaves it. It is NOT extrapolated
+// to the end of the step with last step's acceleration (v + ½dt·a, as before 2026-12-12):
+// that explicit extrapolation of the damping force made the heavily damped
+// tangential/rotational mode of a loaded contact (rotational inertia 0.4·m·r²) unstable: at
+// t_c/12 a sphere held by friction under 7 N slid away and a bed at rest under its own
+// weight boiled at 14 mm/s (docs/gravel.md, Time step). The restitution of a bounce hardly
+// changes (−7.2 % instead of −6.1 % at t_c/12).
+//
+// Half kick and drift.
 void DemWorld::kick_drift(double dt) {
   const int na = int(awake_list_.size());
   const double h = 0.5 * dt;
@@ -1108,16 +1083,11 @@ void DemWorld::kick_drift(double dt) {
     const double bx = h * l.tx * l.inv_i;
     const double by = h * l.ty * l.inv_i;
     const double bz = h * l.tz * l.inv_i;
-    vx_[i] += ax; vy_[i] += ay; vz_[i] += az;
-    wx_[i] += bx; wy_[i] += by; wz_[i] += bz;
-    x_[i] += dt * vx_[i];
-    y_[i] += dt * vy_[i];
-    z_[i] += dt * vz_[i];
-    GrainKin& q = kin_[i];
-    q.vx = vx_[i]; q.vy = vy_[i]; q.vz = vz_[i];
-    q.wx = wx_[i]; q.wy = wy_[i]; q.wz = wz_[i];
-    GrainPos& o = pos_[i];
-    o.x = x_[i]; o.y = y_[i]; o.z = z_[i];
+    kin_[i].vx += ax; kin_[i].vy += ay; kin_[i].vz += az;
+    kin_[i].wx += bx; kin_[i].wy += by; kin_[i].wz += bz;
+    pos_[i].x += dt * kin_[i].vx;
+    pos_[i].y += dt * kin_[i].vy;
+    pos_[i].z += dt * kin_[i].vz;
   }
 }
 
@@ -1129,12 +1099,12 @@ void DemWorld::kick(double dt) {
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
     const GrainLoad& l = load_[i];
-    vx_[i] += h * (l.fx * l.inv_m + g.x());
-    vy_[i] += h * (l.fy * l.inv_m + g.y());
-    vz_[i] += h * (l.fz * l.inv_m + g.z());
-    wx_[i] += h * l.tx * l.inv_i;
-    wy_[i] += h * l.ty * l.inv_i;
-    wz_[i] += h * l.tz * l.inv_i;
+    kin_[i].vx += h * (l.fx * l.inv_m + g.x());
+    kin_[i].vy += h * (l.fy * l.inv_m + g.y());
+    kin_[i].vz += h * (l.fz * l.inv_m + g.z());
+    kin_[i].wx += h * l.tx * l.inv_i;
+    kin_[i].wy += h * l.ty * l.inv_i;
+    kin_[i].wz += h * l.tz * l.inv_i;
   }
 }
 
@@ -1154,8 +1124,8 @@ void DemWorld::bookkeeping(double elapsed_s) {
 #pragma omp parallel for schedule(static) reduction(+ : changed) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
-    const double v2 = vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i];
-    const double w2 = (wx_[i] * wx_[i] + wy_[i] * wy_[i] + wz_[i] * wz_[i]) * r_[i] * r_[i];
+    const double v2 = kin_[i].vx * kin_[i].vx + kin_[i].vy * kin_[i].vy + kin_[i].vz * kin_[i].vz;
+    const double w2 = (kin_[i].wx * kin_[i].wx + kin_[i].wy * kin_[i].wy + kin_[i].wz * kin_[i].wz) * r_[i] * r_[i];
     if (v2 < vs2 && w2 < vs2) quiet_s_[i] += float(elapsed_s);
     else quiet_s_[i] = 0.0f;
     if (quiet_s_[i] >= quiet_needed && !near_body(i)) { awake_next_[i] = 0; ++changed; }
@@ -1164,7 +1134,7 @@ void DemWorld::bookkeeping(double elapsed_s) {
   const double g = set_.gravity_mps2.norm();
   double z_top = -1e30;
   if (set_.wake_force_factor > 0.0)
-    for (int i = 0; i < n; ++i) z_top = std::max(z_top, z_[i] + r_[i]);
+    for (int i = 0; i < n; ++i) z_top = std::max(z_top, pos_[i].z + r_[i]);
   // Sleepers touched by an awake grain faster than wake_speed, or pressed by one harder than
   // the force test allows, wake (flags only: the result does not depend on the order,
   // serial pass over the active pairs).
@@ -1173,9 +1143,9 @@ void DemWorld::bookkeeping(double elapsed_s) {
     if (awake_[i] == awake_[j]) continue;
     const int a = awake_[i] ? i : j, sl = awake_[i] ? j : i;
     if (fixed_[sl] || awake_next_[sl]) continue;
-    const bool fast = vx_[a] * vx_[a] + vy_[a] * vy_[a] + vz_[a] * vz_[a] > vw2;
+    const bool fast = kin_[a].vx * kin_[a].vx + kin_[a].vy * kin_[a].vy + kin_[a].vz * kin_[a].vz > vw2;
     if (!fast && !(set_.wake_force_factor > 0.0)) continue;
-    const double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
+    const double dx = pos_[i].x - pos_[j].x, dy = pos_[i].y - pos_[j].y, dz = pos_[i].z - pos_[j].z;
     const double rs = r_[i] + r_[j];
     const double d2 = dx * dx + dy * dy + dz * dz;
     if (d2 >= rs * rs) continue;
@@ -1184,7 +1154,7 @@ void DemWorld::bookkeeping(double elapsed_s) {
       const double rstar = r_[i] * r_[j] / rs;
       const double f_el = 4.0 / 3.0 * pair_law_.e_star_pa * std::sqrt(rstar) * delta *
                           std::sqrt(delta);
-      const double depth = std::max(0.0, z_top - z_[sl]);
+      const double depth = std::max(0.0, z_top - pos_[sl].z);
       const double f_rest = g / inv_m_[sl] * (1.0 + depth / (2.0 * r_[sl]));
       if (f_el <= set_.wake_force_factor * f_rest) continue;
     }
@@ -1218,7 +1188,6 @@ void DemWorld::bookkeeping(double elapsed_s) {
   for (int i = 0; i < n; ++i) {
     if (awake_[i] != awake_next_[i]) {  // asleep: at rest; woken: starts without force
       if (awake_[i]) {
-        vx_[i] = vy_[i] = vz_[i] = wx_[i] = wy_[i] = wz_[i] = 0.0;
         GrainKin& q = kin_[i];
         q.vx = q.vy = q.vz = q.wx = q.wy = q.wz = 0.0;
       }
@@ -1231,11 +1200,11 @@ void DemWorld::bookkeeping(double elapsed_s) {
 }
 
 void DemWorld::step(double dt) {
-  if (!forces_valid_) compute_forces(dt, false);
+  if (!forces_valid_) compute_forces(dt);
   auto t0 = Clock::now();
   kick_drift(dt);
   timers_.gather_integrate_s += since(t0);
-  compute_forces(dt, true);
+  compute_forces(dt);
   t0 = Clock::now();
   kick(dt);
   timers_.gather_integrate_s += since(t0);
@@ -1267,8 +1236,8 @@ double DemWorld::kinetic_energy_j() const {
   double e = 0.0;
   for (std::size_t i = 0; i < size(); ++i) {
     const double m = 1.0 / inv_m_[i], in = 1.0 / inv_i_[i];
-    e += 0.5 * m * (vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i]) +
-         0.5 * in * (wx_[i] * wx_[i] + wy_[i] * wy_[i] + wz_[i] * wz_[i]);
+    e += 0.5 * m * (kin_[i].vx * kin_[i].vx + kin_[i].vy * kin_[i].vy + kin_[i].vz * kin_[i].vz) +
+         0.5 * in * (kin_[i].wx * kin_[i].wx + kin_[i].wy * kin_[i].wy + kin_[i].wz * kin_[i].wz);
   }
   return e;
 }
@@ -1290,8 +1259,8 @@ double DemWorld::elastic_energy_j() const {
       e += hertz_elastic_energy(pair_law_, r_[i] * r_[j] / (r_[i] + r_[j]), delta);
   }
   for (std::size_t i = 0; i < size(); ++i) {
-    const double dist[kWalls] = {z_[i] - box_.z_floor, x_[i] - box_.x_min, box_.x_max - x_[i],
-                                 y_[i] - box_.y_min, box_.y_max - y_[i]};
+    const double dist[kWalls] = {pos_[i].z - box_.z_floor, pos_[i].x - box_.x_min, box_.x_max - pos_[i].x,
+                                 pos_[i].y - box_.y_min, box_.y_max - pos_[i].y};
     for (double dw : dist)
       if (dw < r_[i]) e += hertz_elastic_energy(wall_law_, r_[i], r_[i] - dw);
   }
@@ -1301,7 +1270,7 @@ double DemWorld::elastic_energy_j() const {
 double DemWorld::max_speed_mps() const {
   double v2 = 0.0;
   for (std::size_t i = 0; i < size(); ++i)
-    v2 = std::max(v2, vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i]);
+    v2 = std::max(v2, kin_[i].vx * kin_[i].vx + kin_[i].vy * kin_[i].vy + kin_[i].vz * kin_[i].vz);
   return std::sqrt(v2);
 }
 
@@ -1317,7 +1286,7 @@ int DemWorld::contact_count() const {
 
 bool DemWorld::finite() const {
   for (std::size_t i = 0; i < size(); ++i)
-    if (!std::isfinite(x_[i] + y_[i] + z_[i] + vx_[i] + vy_[i] + vz_[i])) return false;
+    if (!std::isfinite(pos_[i].x + pos_[i].y + pos_[i].z + kin_[i].vx + kin_[i].vy + kin_[i].vz)) return false;
   return true;
 }
 
@@ -1332,8 +1301,8 @@ std::uint64_t DemWorld::state_hash() const {
     }
   };
   for (std::size_t i = 0; i < size(); ++i) {
-    mix(x_[i]); mix(y_[i]); mix(z_[i]); mix(vx_[i]); mix(vy_[i]); mix(vz_[i]);
-    mix(wx_[i]); mix(wy_[i]); mix(wz_[i]);
+    mix(pos_[i].x); mix(pos_[i].y); mix(pos_[i].z); mix(kin_[i].vx); mix(kin_[i].vy); mix(kin_[i].vz);
+    mix(kin_[i].wx); mix(kin_[i].wy); mix(kin_[i].wz);
   }
   return h;
 }
@@ -1353,19 +1322,17 @@ void DemWorld::wake_all() {
 
 void DemWorld::sleep_all() {
   std::fill(awake_.begin(), awake_.end(), char(0));
-  for (auto* a : {&vx_, &vy_, &vz_, &wx_, &wy_, &wz_}) std::fill(a->begin(), a->end(), 0.0);
+  for (GrainKin& q : kin_) q.vx = q.vy = q.vz = q.wx = q.wy = q.wz = 0.0;
   for (GrainLoad& l : load_) l.fx = l.fy = l.fz = l.tx = l.ty = l.tz = 0.0;
-  refresh_packed();
   active_dirty_ = true;
   rebuild_active_pairs();
 }
 
 void DemWorld::translate(const Vec3& d) {
   for (std::size_t i = 0; i < size(); ++i) {
-    x_[i] += d.x(); y_[i] += d.y(); z_[i] += d.z();
+    pos_[i].x += d.x(); pos_[i].y += d.y(); pos_[i].z += d.z();
     x0_[i] += d.x(); y0_[i] += d.y(); z0_[i] += d.z();
   }
-  refresh_packed();
   box_.x_min += d.x(); box_.x_max += d.x();
   box_.y_min += d.y(); box_.y_max += d.y();
   box_.z_floor += d.z(); box_.z_ceiling += d.z();
@@ -1375,8 +1342,9 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
   std::size_t w = 0;
   for (std::size_t i = 0; i < size(); ++i) {
     if (remove[i]) continue;
-    for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
-      (*a)[w] = (*a)[i];
+    for (auto* a : {&r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_}) (*a)[w] = (*a)[i];
+    pos_[w] = pos_[i];
+    kin_[w] = kin_[i];
     load_[w] = load_[i];
     awake_[w] = awake_[i];
     fixed_[w] = fixed_[i];
@@ -1385,8 +1353,9 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
       wall_hist_[w * kWalls * kHist + c] = wall_hist_[i * kWalls * kHist + c];
     ++w;
   }
-  for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
-    a->resize(w);
+  for (auto* a : {&r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_}) a->resize(w);
+  pos_.resize(w);
+  kin_.resize(w);
   load_.resize(w);
   awake_.resize(w);
   fixed_.resize(w);
@@ -1414,8 +1383,9 @@ void DemWorld::sort_spatially() {
     for (int k = 0; k < n; ++k)
       for (int c = 0; c < width; ++c) v[std::size_t(k) * width + c] = copy[std::size_t(order[k]) * width + c];
   };
-  for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_})
-    permute(*a, 1);
+  for (auto* a : {&r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_}) permute(*a, 1);
+  permute(pos_, 1);
+  permute(kin_, 1);
   permute(load_, 1);
   permute(awake_, 1);
   permute(fixed_, 1);
@@ -1450,7 +1420,23 @@ void get(std::istream& in, std::vector<T>& v, std::uint64_t expect) {
 void DemWorld::write_state(std::ostream& out) const {
   const std::uint64_t n = size();
   out.write(reinterpret_cast<const char*>(&n), sizeof n);
-  for (const auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &r_}) put(out, *a);
+  // One array per component (the format of the packed-struct-free versions; bed files stay
+  // valid).
+  std::vector<double> c(n);
+  auto column = [&](auto get_value) {
+    for (std::size_t i = 0; i < n; ++i) c[i] = get_value(i);
+    put(out, c);
+  };
+  column([&](std::size_t i) { return pos_[i].x; });
+  column([&](std::size_t i) { return pos_[i].y; });
+  column([&](std::size_t i) { return pos_[i].z; });
+  column([&](std::size_t i) { return kin_[i].vx; });
+  column([&](std::size_t i) { return kin_[i].vy; });
+  column([&](std::size_t i) { return kin_[i].vz; });
+  column([&](std::size_t i) { return kin_[i].wx; });
+  column([&](std::size_t i) { return kin_[i].wy; });
+  column([&](std::size_t i) { return kin_[i].wz; });
+  put(out, r_);
   put(out, awake_);
   put(out, quiet_s_);
   put(out, wall_hist_);
@@ -1469,7 +1455,9 @@ void DemWorld::read_state(std::istream& in) {
   std::uint64_t n = 0;
   in.read(reinterpret_cast<char*>(&n), sizeof n);
   if (!in || n > (1u << 26)) throw std::runtime_error("gravel state: bad particle count");
-  for (auto* a : {&x_, &y_, &z_, &vx_, &vy_, &vz_, &wx_, &wy_, &wz_, &r_}) get(in, *a, n);
+  std::vector<double> col[9];
+  for (auto& a : col) get(in, a, n);
+  get(in, r_, n);
   get(in, awake_, n);
   get(in, quiet_s_, n);
   get(in, wall_hist_, n * kWalls * kHist);
@@ -1503,9 +1491,14 @@ void DemWorld::read_state(std::istream& in) {
     r_max_ = std::max(r_max_, r); r_min_ = std::min(r_min_, r);
   }
   load_.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
+  pos_.resize(n);
+  kin_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
     load_[i] = GrainLoad{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, inv_m_[i], inv_i_[i]};
-  x0_ = x_; y0_ = y_; z0_ = z_;
+    pos_[i] = GrainPos{col[0][i], col[1][i], col[2][i], r_[i]};
+    kin_[i] = GrainKin{col[3][i], col[4][i], col[5][i], col[6][i], col[7][i], col[8][i], r_[i], inv_m_[i]};
+  }
+  x0_ = col[0]; y0_ = col[1]; z0_ = col[2];
   awake_next_ = awake_;
   fixed_.assign(n, 0);
   body_hist_.assign(3 * n, 0.0f);

@@ -3,10 +3,12 @@
 // body (a triangle mesh) moving through it.
 //
 // Design (see docs/gravel.md):
-//   * Structure-of-arrays particle data (double: overlaps of ~10 µm on positions of
-//     ~0.1 m need it); compact float contact history.
+//   * Per-grain data packed in cache-line structs (position; velocity; load), double
+//     (overlaps of ~10 µm on positions of ~0.1 m need it); compact float contact history.
 //   * Verlet half list (pairs i < j within r_i + r_j + skin) built from a cell grid, as
-//     CSR rows sorted by j; history is carried over by merging old and new rows.
+//     CSR rows sorted by j; history is carried over by merging old and new rows. A build
+//     after the first only searches around the grains that moved (sleepers keep their
+//     pairs), with the same result as a full build.
 //   * Deterministic for any thread count: pair forces are computed once per pair into
 //     per-pair slots (parallel, no shared writes), then every particle gathers its own
 //     pairs (its row and its transposed column) in a fixed order. The body wrench is a
@@ -88,7 +90,7 @@ class DemWorld {
                    const Vec3& velocity_mps = Vec3::Zero());
   // A grain that never moves (a rough floor): asleep for good, never woken.
   int add_fixed_particle(const Vec3& position_m, double radius_m);
-  std::size_t size() const { return x_.size(); }
+  std::size_t size() const { return pos_.size(); }
 
   // The kinematic body (mesh in its own frame, metres). Its pose advances with its
   // velocity during step(); set_body_state() sets pose and velocity.
@@ -106,9 +108,9 @@ class DemWorld {
   int body_contacts() const { return body_contacts_; }
 
   // Queries (world frame, SI).
-  Vec3 position(std::size_t i) const { return Vec3(x_[i], y_[i], z_[i]); }
-  Vec3 velocity(std::size_t i) const { return Vec3(vx_[i], vy_[i], vz_[i]); }
-  Vec3 angular_velocity(std::size_t i) const { return Vec3(wx_[i], wy_[i], wz_[i]); }
+  Vec3 position(std::size_t i) const { return Vec3(pos_[i].x, pos_[i].y, pos_[i].z); }
+  Vec3 velocity(std::size_t i) const { return Vec3(kin_[i].vx, kin_[i].vy, kin_[i].vz); }
+  Vec3 angular_velocity(std::size_t i) const { return Vec3(kin_[i].wx, kin_[i].wy, kin_[i].wz); }
   double radius(std::size_t i) const { return r_[i]; }
   double mass(std::size_t i) const { return 1.0 / inv_m_[i]; }
   bool awake(std::size_t i) const { return awake_[i] != 0; }
@@ -170,8 +172,7 @@ class DemWorld {
   void finish_list();
   void rebuild_active_pairs();
   void kick_drift(double dt);
-  void compute_forces(double dt, bool predicted);
-  void predict_velocities(double dt);
+  void compute_forces(double dt);
   bool parallel_loop(int items) const;
   int find_contacts();
   template <bool kOneSize>
@@ -194,22 +195,17 @@ class DemWorld {
   ContactLaw pair_law_, wall_law_;
   double r_max_ = 0.0, r_min_ = 1e30, skin_ = 0.0;
 
-  // Particles (n each).
-  std::vector<double> x_, y_, z_, vx_, vy_, vz_, wx_, wy_, wz_;
-  // Contact force and torque with 1/m and 1/I (one cache line per grain: the scatter of a
-  // contact and the kicks touch one line, not six).
-  struct alignas(64) GrainLoad { double fx, fy, fz, tx, ty, tz, inv_m, inv_i; };
-  std::vector<GrainLoad> load_;
-  // Packed copies of what the contact sweep and gather read per grain (one cache line, not
-  // one per array): position and radius; the velocities the contact kernels use (the
-  // half-step velocities: awake grains, copied once per step with no extrapolation, see
-  // predict_velocities; sleepers v = 0), radius and 1/m. Awake grains are refreshed by the
-  // integration, every grain by each list build (and translate()).
+  // Particles (n each), packed per grain (a grain's data in one cache line, not one line per
+  // array: a stride touches ~1000 scattered awake grains of a 13 000-grain bed):
+  // position and radius; velocity, angular velocity, radius and 1/m (the contact kernels
+  // read the velocity as kick_drift leaves it: the half-step velocity); contact force and
+  // torque with 1/m and 1/I.
   struct alignas(32) GrainPos { double x, y, z, r; };
   struct alignas(64) GrainKin { double vx, vy, vz, wx, wy, wz, r, inv_m; };
+  struct alignas(64) GrainLoad { double fx, fy, fz, tx, ty, tz, inv_m, inv_i; };
   std::vector<GrainPos> pos_;
   std::vector<GrainKin> kin_;
-  void refresh_packed();
+  std::vector<GrainLoad> load_;
   std::vector<char> wall_touch_;  // (n) touched a wall last step (history to clear)
   std::vector<double> r_, inv_m_, inv_i_;
   std::vector<double> x0_, y0_, z0_;  // positions at the last list build
