@@ -2,17 +2,13 @@
 // Small descriptive statistics used by the analysis tables.
 #include <vector>
 
+#include "tarsus/core/mean_se.hpp"
+
 namespace tarsus::analysis {
 
-struct MeanSe {
-  int n = 0;
-  double mean = 0.0;  // NaN when n = 0
-  double sd = 0.0;    // sample standard deviation s (n − 1); NaN when n < 2
-  double se = 0.0;    // standard error s/√n; NaN when n < 2
-};
-
-// Over the finite values of x (non-finite ones are left out).
-MeanSe mean_se(const std::vector<double>& x);
+// Mean ± SE lives in core (every module uses it); the analysis tables name it here too.
+using tarsus::MeanSe;
+using tarsus::mean_se;
 
 // The convergence point of a (best-so-far) fitness series: the first index g after which
 // every value stays within tolerance_fraction·|final value| of the final value

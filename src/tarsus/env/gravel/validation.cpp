@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <vector>
 
+#include "tarsus/core/mean_se.hpp"
 #include "tarsus/env/gravel/probes.hpp"
 #include "tarsus/env/probes.hpp"
 
@@ -94,14 +96,10 @@ LaneDrag lane_drag(GravelEnvironment& env, double depth_m, double width_m, int l
     o.offset_y_m = 1e-3 * (2.0 * k - (lanes - 1));
     f.push_back(probes::plate_drag(env, o).mean_drag_n);
   }
-  LaneDrag r;
-  for (double v : f) r.mean_n += v;
-  r.mean_n /= double(lanes);
-  if (lanes > 1) {
-    double ss = 0.0;
-    for (double v : f) ss += (v - r.mean_n) * (v - r.mean_n);
-    r.se_n = std::sqrt(ss / double(lanes - 1) / double(lanes));
-  }
+  const MeanSe m = mean_se(f);
+  LaneDrag r;  // a non-finite lane (mean_se would leave it out) makes the mean NaN
+  r.mean_n = m.n == lanes ? m.mean : std::numeric_limits<double>::quiet_NaN();
+  r.se_n = lanes > 1 ? m.se : 0.0;
   return r;
 }
 
