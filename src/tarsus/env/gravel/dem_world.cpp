@@ -248,6 +248,35 @@ bool DemWorld::list_needs_rebuild() const {
   return over != 0;
 }
 
+// Every grain j of the 27 cells around grain i's cell, in cell and then item order, that
+// skip(j) lets through and that lies within the list cut-off r_i + r_j + skin of i.
+template <typename Skip, typename OnPair>
+void DemWorld::for_each_near(int i, Skip&& skip, OnPair&& on_pair) const {
+  const int ci = particle_cell_[i];
+  const int a = ci % gx_, b = (ci / gx_) % gy_, c = ci / (gx_ * gy_);
+  for (int dc = -1; dc <= 1; ++dc) {
+    const int cc = c + dc;
+    if (cc < 0 || cc >= gz_) continue;
+    for (int db = -1; db <= 1; ++db) {
+      const int bb = b + db;
+      if (bb < 0 || bb >= gy_) continue;
+      for (int da = -1; da <= 1; ++da) {
+        const int aa = a + da;
+        if (aa < 0 || aa >= gx_) continue;
+        const int cell = (cc * gy_ + bb) * gx_ + aa;
+        for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+          const int j = cell_items_[k];
+          if (skip(j)) continue;
+          const double dx = pos_[i].x - pos_[j].x, dy = pos_[i].y - pos_[j].y,
+                       dz = pos_[i].z - pos_[j].z;
+          const double cut = r_[i] + r_[j] + skin_;
+          if (dx * dx + dy * dy + dz * dz < cut * cut) on_pair(j);
+        }
+      }
+    }
+  }
+}
+
 void DemWorld::build_neighbour_list() {
   const int n = int(size());
   // Skin 0.2 d: the forces do not depend on it (the contacts found, their order and history
@@ -298,28 +327,7 @@ void DemWorld::build_neighbour_list() {
 
   row_count_.assign(n + 1, 0);
   auto visit = [&](int i, auto&& on_pair) {
-    const int ci = particle_cell_[i];
-    const int a = ci % gx_, b = (ci / gx_) % gy_, c = ci / (gx_ * gy_);
-    for (int dc = -1; dc <= 1; ++dc) {
-      const int cc = c + dc;
-      if (cc < 0 || cc >= gz_) continue;
-      for (int db = -1; db <= 1; ++db) {
-        const int bb = b + db;
-        if (bb < 0 || bb >= gy_) continue;
-        for (int da = -1; da <= 1; ++da) {
-          const int aa = a + da;
-          if (aa < 0 || aa >= gx_) continue;
-          const int cell = (cc * gy_ + bb) * gx_ + aa;
-          for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-            const int j = cell_items_[k];
-            if (j <= i) continue;
-            const double dx = pos_[i].x - pos_[j].x, dy = pos_[i].y - pos_[j].y, dz = pos_[i].z - pos_[j].z;
-            const double cut = r_[i] + r_[j] + skin_;
-            if (dx * dx + dy * dy + dz * dz < cut * cut) on_pair(j);
-          }
-        }
-      }
-    }
+    for_each_near(i, [i](int j) { return j <= i; }, on_pair);
   };
 #pragma omp parallel for schedule(dynamic, 256) if(n >= set_.parallel_min_items)
   for (int i = 0; i < n; ++i) {
@@ -403,29 +411,9 @@ bool DemWorld::incremental_rows() {
   fresh_.clear();
   for (int m = 0; m < n; ++m) {
     if (!moved_[m]) continue;
-    const int ci = particle_cell_[m];
-    const int a = ci % gx_, b = (ci / gx_) % gy_, c = ci / (gx_ * gy_);
-    for (int dc = -1; dc <= 1; ++dc) {
-      const int cc = c + dc;
-      if (cc < 0 || cc >= gz_) continue;
-      for (int db = -1; db <= 1; ++db) {
-        const int bb = b + db;
-        if (bb < 0 || bb >= gy_) continue;
-        for (int da = -1; da <= 1; ++da) {
-          const int aa = a + da;
-          if (aa < 0 || aa >= gx_) continue;
-          const int cell = (cc * gy_ + bb) * gx_ + aa;
-          for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-            const int j = cell_items_[k];
-            if (j == m || (moved_[j] && j < m)) continue;
-            const double dx = pos_[m].x - pos_[j].x, dy = pos_[m].y - pos_[j].y, dz = pos_[m].z - pos_[j].z;
-            const double cut = r_[m] + r_[j] + skin_;
-            if (dx * dx + dy * dy + dz * dz < cut * cut)
-              fresh_.push_back(m < j ? std::pair<int, int>{m, j} : std::pair<int, int>{j, m});
-          }
-        }
-      }
-    }
+    for_each_near(
+        m, [&](int j) { return j == m || (moved_[j] && j < m); },
+        [&](int j) { fresh_.push_back(m < j ? std::pair<int, int>{m, j} : std::pair<int, int>{j, m}); });
   }
   // Fresh pairs by row (counting sort), each row sorted by j.
   fresh_start_.assign(n + 1, 0);

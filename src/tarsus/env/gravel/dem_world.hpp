@@ -169,6 +169,8 @@ class DemWorld {
   bool list_needs_rebuild() const;
   void build_neighbour_list();
   bool incremental_rows();
+  template <typename Skip, typename OnPair>
+  void for_each_near(int i, Skip&& skip, OnPair&& on_pair) const;
   void finish_list();
   void rebuild_active_pairs();
   void kick_drift(double dt);
