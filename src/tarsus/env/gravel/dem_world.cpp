@@ -218,9 +218,13 @@ void DemWorld::update_body_bounds() {
   }
 }
 
+double DemWorld::wake_margin_m() const {
+  return set_.wake_margin_m > 0.0 ? set_.wake_margin_m : 3.0 * r_max_;
+}
+
 bool DemWorld::near_body(std::size_t i) const {
   if (tri_.empty()) return false;
-  const double m = r_[i] + (set_.wake_margin_m > 0.0 ? set_.wake_margin_m : 3.0 * r_max_);
+  const double m = r_[i] + wake_margin_m();
   return pos_[i].x > body_world_lo_.x() - m && pos_[i].x < body_world_hi_.x() + m &&
          pos_[i].y > body_world_lo_.y() - m && pos_[i].y < body_world_hi_.y() + m &&
          pos_[i].z > body_world_lo_.z() - m && pos_[i].z < body_world_hi_.z() + m;
@@ -317,8 +321,9 @@ void DemWorld::build_neighbour_list() {
   old_hist_.swap(hist_);
   const bool have_old = int(old_row_start_.size()) == n + 1;
   // Incremental when the old list is a complete list of these grains with this cut-off.
-  const bool incremental = set_.incremental_lists && incremental_ok_ && have_old && skin_ == list_skin_ &&
-                           cell_ == list_cell_ && int(old_pair_j_.size()) == old_row_start_[n];
+  const bool incremental = set_.incremental_lists && incremental_ok_ && have_old &&
+                           skin_ == list_skin_ && cell_ == list_cell_ &&
+                           int(old_pair_j_.size()) == old_row_start_[n];
   if (incremental && incremental_rows()) {
     ++timers_.incremental_builds;
     finish_list();
@@ -413,7 +418,7 @@ bool DemWorld::incremental_rows() {
     if (!moved_[m]) continue;
     for_each_near(
         m, [&](int j) { return j == m || (moved_[j] && j < m); },
-        [&](int j) { fresh_.push_back(m < j ? std::pair<int, int>{m, j} : std::pair<int, int>{j, m}); });
+        [&](int j) { fresh_.push_back(m < j ? std::pair{m, j} : std::pair{j, m}); });
   }
   // Fresh pairs by row (counting sort), each row sorted by j.
   fresh_start_.assign(n + 1, 0);
@@ -422,14 +427,16 @@ bool DemWorld::incremental_rows() {
   fresh_j_.resize(fresh_.size());
   row_count_.assign(fresh_start_.begin(), fresh_start_.end() - 1);
   for (const auto& q : fresh_) fresh_j_[row_count_[q.first]++] = q.second;
-  for (int i = 0; i < n; ++i) std::sort(fresh_j_.begin() + fresh_start_[i], fresh_j_.begin() + fresh_start_[i + 1]);
+  for (int i = 0; i < n; ++i)
+    std::sort(fresh_j_.begin() + fresh_start_[i], fresh_j_.begin() + fresh_start_[i + 1]);
   // Rows: the kept old pairs (both unmoved) merged with the fresh ones; a fresh pair that was
   // in the old list takes its history along.
   row_start_.assign(n + 1, 0);
   for (int i = 0; i < n; ++i) {
     int kept = 0;
     if (!moved_[i])
-      for (int q = old_row_start_[i]; q < old_row_start_[i + 1]; ++q) kept += !moved_[old_pair_j_[q]];
+      for (int q = old_row_start_[i]; q < old_row_start_[i + 1]; ++q)
+        kept += !moved_[old_pair_j_[q]];
     row_start_[i + 1] = row_start_[i] + kept + (fresh_start_[i + 1] - fresh_start_[i]);
   }
   const int npairs = row_start_[n];
@@ -832,8 +839,9 @@ void DemWorld::wall_forces(double dt) {
     const double r = r_[i];
     double e[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     // Distance from each wall along its inward normal.
-    const double dist[kWalls] = {pos_[i].z - box_.z_floor, pos_[i].x - box_.x_min, box_.x_max - pos_[i].x,
-                                 pos_[i].y - box_.y_min, box_.y_max - pos_[i].y};
+    const GrainPos& o = pos_[i];
+    const double dist[kWalls] = {o.z - box_.z_floor, o.x - box_.x_min, box_.x_max - o.x,
+                                 o.y - box_.y_min, box_.y_max - o.y};
     if (dist[0] >= r && dist[1] >= r && dist[2] >= r && dist[3] >= r && dist[4] >= r &&
         !wall_touch_[i]) {  // the common case: far from every wall, history already clear
       GrainLoad& l = load_[i];
@@ -1112,8 +1120,9 @@ void DemWorld::bookkeeping(double elapsed_s) {
 #pragma omp parallel for schedule(static) reduction(+ : changed) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
-    const double v2 = kin_[i].vx * kin_[i].vx + kin_[i].vy * kin_[i].vy + kin_[i].vz * kin_[i].vz;
-    const double w2 = (kin_[i].wx * kin_[i].wx + kin_[i].wy * kin_[i].wy + kin_[i].wz * kin_[i].wz) * r_[i] * r_[i];
+    const GrainKin& q = kin_[i];
+    const double v2 = q.vx * q.vx + q.vy * q.vy + q.vz * q.vz;
+    const double w2 = (q.wx * q.wx + q.wy * q.wy + q.wz * q.wz) * r_[i] * r_[i];
     if (v2 < vs2 && w2 < vs2) quiet_s_[i] += float(elapsed_s);
     else quiet_s_[i] = 0.0f;
     if (quiet_s_[i] >= quiet_needed && !near_body(i)) { awake_next_[i] = 0; ++changed; }
@@ -1131,7 +1140,8 @@ void DemWorld::bookkeeping(double elapsed_s) {
     if (awake_[i] == awake_[j]) continue;
     const int a = awake_[i] ? i : j, sl = awake_[i] ? j : i;
     if (fixed_[sl] || awake_next_[sl]) continue;
-    const bool fast = kin_[a].vx * kin_[a].vx + kin_[a].vy * kin_[a].vy + kin_[a].vz * kin_[a].vz > vw2;
+    const GrainKin& qa = kin_[a];
+    const bool fast = qa.vx * qa.vx + qa.vy * qa.vy + qa.vz * qa.vz > vw2;
     if (!fast && !(set_.wake_force_factor > 0.0)) continue;
     const double dx = pos_[i].x - pos_[j].x, dy = pos_[i].y - pos_[j].y, dz = pos_[i].z - pos_[j].z;
     const double rs = r_[i] + r_[j];
@@ -1154,8 +1164,7 @@ void DemWorld::bookkeeping(double elapsed_s) {
   // sleeper is within skin/2 of where the last list build put it in the grid (it was
   // checked every step while it moved), and cell_of clamps both the grains and the corners.
   if (!tri_.empty()) {
-    const double m = r_max_ + (set_.wake_margin_m > 0.0 ? set_.wake_margin_m : 3.0 * r_max_) +
-                     0.5 * skin_;
+    const double m = r_max_ + wake_margin_m() + 0.5 * skin_;
     int a0, b0, c0, a1, b1, c1;
     cell_of(body_world_lo_.x() - m, body_world_lo_.y() - m, body_world_lo_.z() - m, a0, b0, c0);
     cell_of(body_world_hi_.x() + m, body_world_hi_.y() + m, body_world_hi_.z() + m, a1, b1, c1);
@@ -1247,8 +1256,9 @@ double DemWorld::elastic_energy_j() const {
       e += hertz_elastic_energy(pair_law_, r_[i] * r_[j] / (r_[i] + r_[j]), delta);
   }
   for (std::size_t i = 0; i < size(); ++i) {
-    const double dist[kWalls] = {pos_[i].z - box_.z_floor, pos_[i].x - box_.x_min, box_.x_max - pos_[i].x,
-                                 pos_[i].y - box_.y_min, box_.y_max - pos_[i].y};
+    const GrainPos& o = pos_[i];
+    const double dist[kWalls] = {o.z - box_.z_floor, o.x - box_.x_min, box_.x_max - o.x,
+                                 o.y - box_.y_min, box_.y_max - o.y};
     for (double dw : dist)
       if (dw < r_[i]) e += hertz_elastic_energy(wall_law_, r_[i], r_[i] - dw);
   }
@@ -1274,7 +1284,8 @@ int DemWorld::contact_count() const {
 
 bool DemWorld::finite() const {
   for (std::size_t i = 0; i < size(); ++i)
-    if (!std::isfinite(pos_[i].x + pos_[i].y + pos_[i].z + kin_[i].vx + kin_[i].vy + kin_[i].vz)) return false;
+    if (!std::isfinite(pos_[i].x + pos_[i].y + pos_[i].z + kin_[i].vx + kin_[i].vy + kin_[i].vz))
+      return false;
   return true;
 }
 
@@ -1289,8 +1300,10 @@ std::uint64_t DemWorld::state_hash() const {
     }
   };
   for (std::size_t i = 0; i < size(); ++i) {
-    mix(pos_[i].x); mix(pos_[i].y); mix(pos_[i].z); mix(kin_[i].vx); mix(kin_[i].vy); mix(kin_[i].vz);
-    mix(kin_[i].wx); mix(kin_[i].wy); mix(kin_[i].wz);
+    const GrainPos& o = pos_[i];
+    const GrainKin& q = kin_[i];
+    mix(o.x); mix(o.y); mix(o.z); mix(q.vx); mix(q.vy); mix(q.vz);
+    mix(q.wx); mix(q.wy); mix(q.wz);
   }
   return h;
 }
@@ -1484,7 +1497,8 @@ void DemWorld::read_state(std::istream& in) {
   for (std::size_t i = 0; i < n; ++i) {
     load_[i] = GrainLoad{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, inv_m_[i], inv_i_[i]};
     pos_[i] = GrainPos{col[0][i], col[1][i], col[2][i], r_[i]};
-    kin_[i] = GrainKin{col[3][i], col[4][i], col[5][i], col[6][i], col[7][i], col[8][i], r_[i], inv_m_[i]};
+    kin_[i] = GrainKin{col[3][i], col[4][i], col[5][i], col[6][i], col[7][i], col[8][i], r_[i],
+                       inv_m_[i]};
   }
   x0_ = col[0]; y0_ = col[1]; z0_ = col[2];
   awake_next_ = awake_;

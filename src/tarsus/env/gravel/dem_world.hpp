@@ -187,6 +187,7 @@ class DemWorld {
   void gather();
   void kick(double dt);
   void bookkeeping(double elapsed_s);
+  double wake_margin_m() const;  // DemSettings::wake_margin_m, or its default 3 r_max
   bool near_body(std::size_t i) const;
   void update_body_bounds();
   void cell_of(double x, double y, double z, int& cx, int& cy, int& cz) const;
