@@ -46,12 +46,10 @@ DemWorld::DemWorld(const DemMaterial& material, const DemBox& box, const DemSett
 int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
   const double m = mat_.density_kg_per_m3 * 4.0 / 3.0 * kPi * radius_m * radius_m * radius_m;
   x0_.push_back(p.x()); y0_.push_back(p.y()); z0_.push_back(p.z());
-  r_.push_back(radius_m);
-  inv_m_.push_back(1.0 / m);
-  inv_i_.push_back(1.0 / (0.4 * m * radius_m * radius_m));
-  load_.push_back(GrainLoad{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, inv_m_.back(), inv_i_.back()});
+  const double inv_m = 1.0 / m, inv_i = 1.0 / (0.4 * m * radius_m * radius_m);
+  load_.push_back(GrainLoad{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, inv_m, inv_i});
   pos_.push_back(GrainPos{p.x(), p.y(), p.z(), radius_m});
-  kin_.push_back(GrainKin{v.x(), v.y(), v.z(), 0.0, 0.0, 0.0, radius_m, inv_m_.back()});
+  kin_.push_back(GrainKin{v.x(), v.y(), v.z(), 0.0, 0.0, 0.0, radius_m, inv_m});
   awake_.push_back(1);
   awake_next_.push_back(1);
   fixed_.push_back(0);
@@ -224,7 +222,7 @@ double DemWorld::wake_margin_m() const {
 
 bool DemWorld::near_body(std::size_t i) const {
   if (tri_.empty()) return false;
-  const double m = r_[i] + wake_margin_m();
+  const double m = pos_[i].r + wake_margin_m();
   return pos_[i].x > body_world_lo_.x() - m && pos_[i].x < body_world_hi_.x() + m &&
          pos_[i].y > body_world_lo_.y() - m && pos_[i].y < body_world_hi_.y() + m &&
          pos_[i].z > body_world_lo_.z() - m && pos_[i].z < body_world_hi_.z() + m;
@@ -273,7 +271,7 @@ void DemWorld::for_each_near(int i, Skip&& skip, OnPair&& on_pair) const {
           if (skip(j)) continue;
           const double dx = pos_[i].x - pos_[j].x, dy = pos_[i].y - pos_[j].y,
                        dz = pos_[i].z - pos_[j].z;
-          const double cut = r_[i] + r_[j] + skin_;
+          const double cut = pos_[i].r + pos_[j].r + skin_;
           if (dx * dx + dy * dy + dz * dz < cut * cut) on_pair(j);
         }
       }
@@ -736,8 +734,8 @@ void DemWorld::gather_block(int k0, int nb, ContactBlock& b) const {
     b.rs[k] = rs;
     b.ri[k] = ri;
     b.rj[k] = rj;
-    b.reff[k] = kOneSize ? 0.5 * r_[0] : ri * rj / rs;
-    b.meff[k] = kOneSize ? 0.5 / inv_m_[0] : 1.0 / (gi.inv_m + gj.inv_m);
+    b.reff[k] = kOneSize ? 0.5 * pos_[0].r : ri * rj / rs;
+    b.meff[k] = kOneSize ? 0.5 / kin_[0].inv_m : 1.0 / (gi.inv_m + gj.inv_m);
     // Contact velocities: the half-step velocities (see kick_drift).
     b.dvx[k] = gi.vx - gj.vx;
     b.dvy[k] = gi.vy - gj.vy;
@@ -836,7 +834,7 @@ void DemWorld::wall_forces(double dt) {
 #pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
-    const double r = r_[i];
+    const double r = pos_[i].r;
     double e[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     // Distance from each wall along its inward normal.
     const GrainPos& o = pos_[i];
@@ -869,7 +867,7 @@ void DemWorld::wall_forces(double dt) {
       const double vr[3] = {vi[0] - wxn[0], vi[1] - wxn[1], vi[2] - wxn[2]};
       double f[3], kn = 0.0;
       const double fn =
-          hertz_mindlin_force(law, r, 1.0 / inv_m_[i], delta, n, vr, h, dt, f, &kn);
+          hertz_mindlin_force(law, r, 1.0 / kin_[i].inv_m, delta, n, vr, h, dt, f, &kn);
       double nxf[3];
       cross(n, f, nxf);
       double mr[3];
@@ -892,7 +890,7 @@ void DemWorld::body_forces(double dt) {
   // Candidates: awake particles within r of the body's world box (index order).
   candidates_.clear();
   for (int i : awake_list_) {
-    const double r = r_[i];
+    const double r = pos_[i].r;
     if (pos_[i].x > body_world_lo_.x() - r && pos_[i].x < body_world_hi_.x() + r &&
         pos_[i].y > body_world_lo_.y() - r && pos_[i].y < body_world_hi_.y() + r &&
         pos_[i].z > body_world_lo_.z() - r && pos_[i].z < body_world_hi_.z() + r)
@@ -908,7 +906,7 @@ void DemWorld::body_forces(double dt) {
 #pragma omp parallel for schedule(dynamic, 16) if(nc >= set_.parallel_min_items)
   for (int k = 0; k < nc; ++k) {
     const int i = candidates_[k];
-    const double r = r_[i];
+    const double r = pos_[i].r;
     const Vec3 pw(pos_[i].x, pos_[i].y, pos_[i].z);
     const Vec3 pl = rot.transpose() * (pw - org);
     const Vec3 g = (pl - bgrid_lo_) / bcell_;
@@ -971,7 +969,7 @@ void DemWorld::body_forces(double dt) {
       nq = nk;
     }
     const int deepest = 0;  // after the merge the deepest comes first (or nq == 1)
-    const double m = 1.0 / inv_m_[i];
+    const double m = 1.0 / kin_[i].inv_m;
     double* out = &cand_out_[6 * std::size_t(k)];
     for (int b = 0; b < nq; ++b) {
       const Vec3 qw = rot * q_list[b] + org;
@@ -1122,7 +1120,7 @@ void DemWorld::bookkeeping(double elapsed_s) {
     const int i = awake_list_[k];
     const GrainKin& q = kin_[i];
     const double v2 = q.vx * q.vx + q.vy * q.vy + q.vz * q.vz;
-    const double w2 = (q.wx * q.wx + q.wy * q.wy + q.wz * q.wz) * r_[i] * r_[i];
+    const double w2 = (q.wx * q.wx + q.wy * q.wy + q.wz * q.wz) * pos_[i].r * pos_[i].r;
     if (v2 < vs2 && w2 < vs2) quiet_s_[i] += float(elapsed_s);
     else quiet_s_[i] = 0.0f;
     if (quiet_s_[i] >= quiet_needed && !near_body(i)) { awake_next_[i] = 0; ++changed; }
@@ -1131,7 +1129,7 @@ void DemWorld::bookkeeping(double elapsed_s) {
   const double g = set_.gravity_mps2.norm();
   double z_top = -1e30;
   if (set_.wake_force_factor > 0.0)
-    for (int i = 0; i < n; ++i) z_top = std::max(z_top, pos_[i].z + r_[i]);
+    for (int i = 0; i < n; ++i) z_top = std::max(z_top, pos_[i].z + pos_[i].r);
   // Sleepers touched by an awake grain faster than wake_speed, or pressed by one harder than
   // the force test allows, wake (flags only: the result does not depend on the order,
   // serial pass over the active pairs).
@@ -1144,16 +1142,16 @@ void DemWorld::bookkeeping(double elapsed_s) {
     const bool fast = qa.vx * qa.vx + qa.vy * qa.vy + qa.vz * qa.vz > vw2;
     if (!fast && !(set_.wake_force_factor > 0.0)) continue;
     const double dx = pos_[i].x - pos_[j].x, dy = pos_[i].y - pos_[j].y, dz = pos_[i].z - pos_[j].z;
-    const double rs = r_[i] + r_[j];
+    const double rs = pos_[i].r + pos_[j].r;
     const double d2 = dx * dx + dy * dy + dz * dz;
     if (d2 >= rs * rs) continue;
     if (!fast) {
       const double delta = rs - std::sqrt(d2);
-      const double rstar = r_[i] * r_[j] / rs;
+      const double rstar = pos_[i].r * pos_[j].r / rs;
       const double f_el = 4.0 / 3.0 * pair_law_.e_star_pa * std::sqrt(rstar) * delta *
                           std::sqrt(delta);
       const double depth = std::max(0.0, z_top - pos_[sl].z);
-      const double f_rest = g / inv_m_[sl] * (1.0 + depth / (2.0 * r_[sl]));
+      const double f_rest = g / kin_[sl].inv_m * (1.0 + depth / (2.0 * pos_[sl].r));
       if (f_el <= set_.wake_force_factor * f_rest) continue;
     }
     awake_next_[sl] = 1;
@@ -1232,7 +1230,7 @@ void DemWorld::step(double dt) {
 double DemWorld::kinetic_energy_j() const {
   double e = 0.0;
   for (std::size_t i = 0; i < size(); ++i) {
-    const double m = 1.0 / inv_m_[i], in = 1.0 / inv_i_[i];
+    const double m = 1.0 / kin_[i].inv_m, in = 1.0 / load_[i].inv_i;
     e += 0.5 * m * (kin_[i].vx * kin_[i].vx + kin_[i].vy * kin_[i].vy + kin_[i].vz * kin_[i].vz) +
          0.5 * in * (kin_[i].wx * kin_[i].wx + kin_[i].wy * kin_[i].wy + kin_[i].wz * kin_[i].wz);
   }
@@ -1242,7 +1240,7 @@ double DemWorld::kinetic_energy_j() const {
 double DemWorld::potential_energy_j() const {
   double e = 0.0;
   for (std::size_t i = 0; i < size(); ++i)
-    e -= (1.0 / inv_m_[i]) * set_.gravity_mps2.dot(position(i));
+    e -= (1.0 / kin_[i].inv_m) * set_.gravity_mps2.dot(position(i));
   return e;
 }
 
@@ -1251,16 +1249,16 @@ double DemWorld::elastic_energy_j() const {
   for (std::size_t p = 0; p < pair_j_.size(); ++p) {
     const int i = pair_i_[p], j = pair_j_[p];
     const double d = (position(i) - position(j)).norm();
-    const double delta = r_[i] + r_[j] - d;
+    const double delta = pos_[i].r + pos_[j].r - d;
     if (delta > 0.0)
-      e += hertz_elastic_energy(pair_law_, r_[i] * r_[j] / (r_[i] + r_[j]), delta);
+      e += hertz_elastic_energy(pair_law_, pos_[i].r * pos_[j].r / (pos_[i].r + pos_[j].r), delta);
   }
   for (std::size_t i = 0; i < size(); ++i) {
     const GrainPos& o = pos_[i];
     const double dist[kWalls] = {o.z - box_.z_floor, o.x - box_.x_min, box_.x_max - o.x,
                                  o.y - box_.y_min, box_.y_max - o.y};
     for (double dw : dist)
-      if (dw < r_[i]) e += hertz_elastic_energy(wall_law_, r_[i], r_[i] - dw);
+      if (dw < pos_[i].r) e += hertz_elastic_energy(wall_law_, pos_[i].r, pos_[i].r - dw);
   }
   return e;
 }
@@ -1276,7 +1274,7 @@ int DemWorld::contact_count() const {
   int c = 0;
   for (std::size_t p = 0; p < pair_j_.size(); ++p) {
     const int i = pair_i_[p], j = pair_j_[p];
-    const double rs = r_[i] + r_[j];
+    const double rs = pos_[i].r + pos_[j].r;
     if ((position(i) - position(j)).squaredNorm() < rs * rs) ++c;
   }
   return c;
@@ -1343,7 +1341,7 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
   std::size_t w = 0;
   for (std::size_t i = 0; i < size(); ++i) {
     if (remove[i]) continue;
-    for (auto* a : {&r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_}) (*a)[w] = (*a)[i];
+    for (auto* a : {&x0_, &y0_, &z0_}) (*a)[w] = (*a)[i];
     pos_[w] = pos_[i];
     kin_[w] = kin_[i];
     load_[w] = load_[i];
@@ -1354,7 +1352,7 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
       wall_hist_[w * kWalls * kHist + c] = wall_hist_[i * kWalls * kHist + c];
     ++w;
   }
-  for (auto* a : {&r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_}) a->resize(w);
+  for (auto* a : {&x0_, &y0_, &z0_}) a->resize(w);
   pos_.resize(w);
   kin_.resize(w);
   load_.resize(w);
@@ -1366,7 +1364,7 @@ void DemWorld::remove_where(const std::vector<char>& remove) {
   body_hist_.assign(3 * w, 0.0f);
   wall_touch_.assign(w, 1);
   r_max_ = 0.0; r_min_ = 1e30;
-  for (double r : r_) { r_max_ = std::max(r_max_, r); r_min_ = std::min(r_min_, r); }
+  for (const GrainPos& g : pos_) { r_max_ = std::max(r_max_, g.r); r_min_ = std::min(r_min_, g.r); }
   old_row_start_.clear();
   clear_pairs();
 }
@@ -1384,7 +1382,7 @@ void DemWorld::sort_spatially() {
     for (int k = 0; k < n; ++k)
       for (int c = 0; c < width; ++c) v[std::size_t(k) * width + c] = copy[std::size_t(order[k]) * width + c];
   };
-  for (auto* a : {&r_, &inv_m_, &inv_i_, &x0_, &y0_, &z0_}) permute(*a, 1);
+  for (auto* a : {&x0_, &y0_, &z0_}) permute(*a, 1);
   permute(pos_, 1);
   permute(kin_, 1);
   permute(load_, 1);
@@ -1437,7 +1435,9 @@ void DemWorld::write_state(std::ostream& out) const {
   column([&](std::size_t i) { return kin_[i].wx; });
   column([&](std::size_t i) { return kin_[i].wy; });
   column([&](std::size_t i) { return kin_[i].wz; });
-  put(out, r_);
+  std::vector<double> radii(n);
+  for (std::size_t i = 0; i < radii.size(); ++i) radii[i] = pos_[i].r;
+  put(out, radii);
   put(out, awake_);
   put(out, quiet_s_);
   put(out, wall_hist_);
@@ -1458,7 +1458,8 @@ void DemWorld::read_state(std::istream& in) {
   if (!in || n > (1u << 26)) throw std::runtime_error("gravel state: bad particle count");
   std::vector<double> col[9];
   for (auto& a : col) get(in, a, n);
-  get(in, r_, n);
+  std::vector<double> radii;
+  get(in, radii, n);
   get(in, awake_, n);
   get(in, quiet_s_, n);
   get(in, wall_hist_, n * kWalls * kHist);
@@ -1478,27 +1479,22 @@ void DemWorld::read_state(std::istream& in) {
   if (rs[n] < 0 || std::uint64_t(rs[n]) != np) throw std::runtime_error("gravel state: bad pairs");
   get(in, pj, np);
   get(in, hs, np * kHist);
-  for (double r : r_)
+  for (double r : radii)
     if (!(r > 0.0)) throw std::runtime_error("gravel state: bad radius");
   for (int v : pj)
     if (v < 0 || std::uint64_t(v) >= n) throw std::runtime_error("gravel state: bad pair index");
   r_max_ = 0.0; r_min_ = 1e30;
-  inv_m_.resize(n); inv_i_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = r_[i];
-    const double m = mat_.density_kg_per_m3 * 4.0 / 3.0 * kPi * r * r * r;
-    inv_m_[i] = 1.0 / m;
-    inv_i_[i] = 1.0 / (0.4 * m * r * r);
-    r_max_ = std::max(r_max_, r); r_min_ = std::min(r_min_, r);
-  }
   load_.resize(n);
   pos_.resize(n);
   kin_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    load_[i] = GrainLoad{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, inv_m_[i], inv_i_[i]};
-    pos_[i] = GrainPos{col[0][i], col[1][i], col[2][i], r_[i]};
-    kin_[i] = GrainKin{col[3][i], col[4][i], col[5][i], col[6][i], col[7][i], col[8][i], r_[i],
-                       inv_m_[i]};
+    const double r = radii[i];
+    const double m = mat_.density_kg_per_m3 * 4.0 / 3.0 * kPi * r * r * r;
+    const double inv_m = 1.0 / m, inv_i = 1.0 / (0.4 * m * r * r);
+    r_max_ = std::max(r_max_, r); r_min_ = std::min(r_min_, r);
+    load_[i] = GrainLoad{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, inv_m, inv_i};
+    pos_[i] = GrainPos{col[0][i], col[1][i], col[2][i], r};
+    kin_[i] = GrainKin{col[3][i], col[4][i], col[5][i], col[6][i], col[7][i], col[8][i], r, inv_m};
   }
   x0_ = col[0]; y0_ = col[1]; z0_ = col[2];
   awake_next_ = awake_;

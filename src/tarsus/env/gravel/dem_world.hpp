@@ -111,8 +111,8 @@ class DemWorld {
   Vec3 position(std::size_t i) const { return Vec3(pos_[i].x, pos_[i].y, pos_[i].z); }
   Vec3 velocity(std::size_t i) const { return Vec3(kin_[i].vx, kin_[i].vy, kin_[i].vz); }
   Vec3 angular_velocity(std::size_t i) const { return Vec3(kin_[i].wx, kin_[i].wy, kin_[i].wz); }
-  double radius(std::size_t i) const { return r_[i]; }
-  double mass(std::size_t i) const { return 1.0 / inv_m_[i]; }
+  double radius(std::size_t i) const { return pos_[i].r; }
+  double mass(std::size_t i) const { return 1.0 / kin_[i].inv_m; }
   bool awake(std::size_t i) const { return awake_[i] != 0; }
   std::size_t awake_count() const { return awake_list_.size(); }
   void set_velocity(std::size_t i, const Vec3& v);
@@ -210,7 +210,6 @@ class DemWorld {
   std::vector<GrainKin> kin_;
   std::vector<GrainLoad> load_;
   std::vector<char> wall_touch_;  // (n) touched a wall last step (history to clear)
-  std::vector<double> r_, inv_m_, inv_i_;
   std::vector<double> x0_, y0_, z0_;  // positions at the last list build
   std::vector<char> awake_, awake_next_, fixed_;
   std::vector<float> quiet_s_;  // time each grain has been quiet (s)
