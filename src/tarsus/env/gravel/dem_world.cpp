@@ -43,10 +43,17 @@ DemWorld::DemWorld(const DemMaterial& material, const DemBox& box, const DemSett
                                mat_.wall_friction, mat_.rolling_friction);
 }
 
+// 1/m and 1/I of a solid sphere of the material's density (I = 0.4 m r²).
+void DemWorld::grain_inverses(double r, double& inv_m, double& inv_i) const {
+  const double m = mat_.density_kg_per_m3 * 4.0 / 3.0 * kPi * r * r * r;
+  inv_m = 1.0 / m;
+  inv_i = 1.0 / (0.4 * m * r * r);
+}
+
 int DemWorld::add_particle(const Vec3& p, double radius_m, const Vec3& v) {
-  const double m = mat_.density_kg_per_m3 * 4.0 / 3.0 * kPi * radius_m * radius_m * radius_m;
   x0_.push_back(p.x()); y0_.push_back(p.y()); z0_.push_back(p.z());
-  const double inv_m = 1.0 / m, inv_i = 1.0 / (0.4 * m * radius_m * radius_m);
+  double inv_m, inv_i;
+  grain_inverses(radius_m, inv_m, inv_i);
   load_.push_back(GrainLoad{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, inv_m, inv_i});
   pos_.push_back(GrainPos{p.x(), p.y(), p.z(), radius_m});
   kin_.push_back(GrainKin{v.x(), v.y(), v.z(), 0.0, 0.0, 0.0, radius_m, inv_m});
@@ -1435,9 +1442,7 @@ void DemWorld::write_state(std::ostream& out) const {
   column([&](std::size_t i) { return kin_[i].wx; });
   column([&](std::size_t i) { return kin_[i].wy; });
   column([&](std::size_t i) { return kin_[i].wz; });
-  std::vector<double> radii(n);
-  for (std::size_t i = 0; i < radii.size(); ++i) radii[i] = pos_[i].r;
-  put(out, radii);
+  column([&](std::size_t i) { return pos_[i].r; });
   put(out, awake_);
   put(out, quiet_s_);
   put(out, wall_hist_);
@@ -1489,8 +1494,8 @@ void DemWorld::read_state(std::istream& in) {
   kin_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double r = radii[i];
-    const double m = mat_.density_kg_per_m3 * 4.0 / 3.0 * kPi * r * r * r;
-    const double inv_m = 1.0 / m, inv_i = 1.0 / (0.4 * m * r * r);
+    double inv_m, inv_i;
+    grain_inverses(r, inv_m, inv_i);
     r_max_ = std::max(r_max_, r); r_min_ = std::min(r_min_, r);
     load_[i] = GrainLoad{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, inv_m, inv_i};
     pos_[i] = GrainPos{col[0][i], col[1][i], col[2][i], r};

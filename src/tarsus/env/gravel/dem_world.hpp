@@ -188,6 +188,8 @@ class DemWorld {
   void kick(double dt);
   void bookkeeping(double elapsed_s);
   double wake_margin_m() const;  // DemSettings::wake_margin_m, or its default 3 r_max
+  // 1/m and 1/I of a solid sphere of radius r of the material (I = 0.4 m r²).
+  void grain_inverses(double r, double& inv_m, double& inv_i) const;
   bool near_body(std::size_t i) const;
   void update_body_bounds();
   void cell_of(double x, double y, double z, int& cx, int& cy, int& cz) const;
