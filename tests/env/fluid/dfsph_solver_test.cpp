@@ -86,6 +86,20 @@ TEST(Dfsph, DensityOfTheNeighbourSweepMatchesBruteForce) {
   }
 }
 
+TEST(Dfsph, EvenDtSplitsWhatRemainsIntoEqualStableSteps) {
+  FluidParams p;  // max_dt_s 1 ms; fluid at rest, so stable_dt() = 1 ms
+  p.spacing_m = 0.01;
+  const Vec3 lo(0, 0, 0);
+  DfsphSolver s(p, lo, Vec3(0.05, 0.05, 0.1));
+  s.set_fluid(fill_block(lo, Vec3(0.05, 0.05, 0.05), p.spacing_m));
+  ASSERT_DOUBLE_EQ(s.stable_dt(), 1e-3);
+  EXPECT_DOUBLE_EQ(s.even_dt(1e-3), 1e-3);
+  EXPECT_DOUBLE_EQ(s.even_dt(2.5e-3), 2.5e-3 / 3);
+  EXPECT_DOUBLE_EQ(s.even_dt(1e-3 + 1e-6), (1e-3 + 1e-6) / 2);  // not 1 ms, then 1 µs
+  EXPECT_DOUBLE_EQ(s.even_dt(0.4e-3), 0.4e-3);
+  EXPECT_DOUBLE_EQ(s.even_dt(1e-2, 4e-4), 1e-2 / 25);
+}
+
 std::uint64_t dam_break_hash(int threads) {
   omp_set_num_threads(threads);
   FluidParams p;

@@ -107,6 +107,12 @@ class DfsphSolver {
 
   // Largest stable step: CFL cfl·d0/v_max (fluid and body speeds), capped at max_dt_s.
   double stable_dt() const;
+  // The step that covers remaining_s in equal steps no longer than min(stable_dt(), cap_s).
+  // Callers step by this, not by min(stable_dt(), remaining): a short remainder step kicks
+  // every particle (the solver removes the residual density error ~1e-3 within the step,
+  // Δv ∝ 1/Δt) and the warm start carries that step's inflated κ into the next one; at
+  // d0 = 3.33 mm one remainder step of the tank's settle set the whole tank moving at 3 m/s.
+  double even_dt(double remaining_s, double cap_s = 1.0) const;
   void step(double dt_s);
   const StepStats& last_stats() const { return stats_; }
   const StageTimes& stage_times() const { return times_; }

@@ -100,9 +100,8 @@ StepStatus FluidEnvironment::step(const BodyState& state, double dt_s, Wrench& w
   StepStatus status;
   if (carve_pending_) carve(state.pose);
   solver_.set_body_motion(state.pose, state.linear_velocity_mps, state.angular_velocity_radps);
-  const double dt_cfl = solver_.stable_dt();
-  const int n = std::max(1, static_cast<int>(std::ceil(dt_s / dt_cfl - 1e-9)));
-  const double h = dt_s / n;
+  const double h = solver_.even_dt(dt_s);
+  const int n = std::max(1, static_cast<int>(std::lround(dt_s / h)));
   for (int k = 0; k < n; ++k) {
     solver_.step(h);
     const StepStats& s = solver_.last_stats();

@@ -38,7 +38,7 @@ std::vector<double> mean_pressures(DfsphSolver& s, double time_s, Vec3& body_for
   double t = 0.0;
   int steps = 0;
   while (t < time_s - 1e-12) {
-    const double dt = std::min({s.stable_dt(), 1e-3, time_s - t});
+    const double dt = s.even_dt(time_s - t, 1e-3);
     s.step(dt);
     t += dt;
     ++steps;
@@ -241,7 +241,7 @@ DamBreakResult dam_break(const FluidParams& p, const DamBreakOptions& o) {
       r.samples.push_back(smp);
       next += o.sample_dt_s;
     }
-    const double dt = std::min({s.stable_dt(), next - t});
+    const double dt = s.even_dt(next - t);
     s.step(dt);
     t += dt;
   }
@@ -320,7 +320,7 @@ PlateDragResult plate_drag(const FluidParams& p, const PlateDragOptions& o) {
   while (t < run - 1e-12) {
     const double next = std::min(run, t_sample + o.sample_dt_s);
     while (t < next - 1e-12) {
-      const double dt = std::min({s.stable_dt(), 1e-3, next - t});
+      const double dt = s.even_dt(next - t, 1e-3);
       s.step(dt);
       t += dt;
       if (t <= t_skip) continue;

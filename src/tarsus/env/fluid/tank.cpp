@@ -16,8 +16,8 @@ namespace {
 constexpr char kMagic[8] = {'T', 'S', 'P', 'H', 'T', 'A', 'N', 'K'};
 // Part of the hash: bump it whenever the solver or the relaxation changes what a relaxed
 // tank looks like (the parameters alone do not cover code changes; an old tank would be
-// silently reused). 1: DFSPH of 2026-12-12.
-constexpr std::uint32_t kVersion = 1;
+// silently reused). 1: DFSPH of 2026-12-12. 2: relaxed in equal steps (no short last step).
+constexpr std::uint32_t kVersion = 2;
 
 std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
   const auto* b = static_cast<const unsigned char*>(data);
@@ -53,9 +53,8 @@ TankScene make_tank_scene(const FluidParams& p, const TankSpec& t) {
 void relax(DfsphSolver& solver, double time_s) {
   double t = 0.0;
   const double fade = 0.75 * time_s;
-  while (t < time_s) {
-    const double dt = std::min(solver.stable_dt(), time_s - t);
-    if (dt <= 1e-9) break;
+  while (t < time_s - 1e-12) {
+    const double dt = solver.even_dt(time_s - t);
     solver.step(dt);
     t += dt;
     if (t < fade) solver.scale_velocities(1.0 - 0.2 * (1.0 - t / fade));
