@@ -95,6 +95,7 @@ TEST(Dfsph, EvenDtSplitsWhatRemainsIntoEqualStableSteps) {
   ASSERT_DOUBLE_EQ(s.stable_dt(), 1e-3);
   EXPECT_DOUBLE_EQ(s.even_dt(1e-3), 1e-3);
   EXPECT_DOUBLE_EQ(s.even_dt(2.5e-3), 2.5e-3 / 3);
+  EXPECT_EQ(s.even_steps(2.5e-3), 3);
   EXPECT_DOUBLE_EQ(s.even_dt(1e-3 + 1e-6), (1e-3 + 1e-6) / 2);  // not 1 ms, then 1 µs
   EXPECT_DOUBLE_EQ(s.even_dt(0.4e-3), 0.4e-3);
   EXPECT_DOUBLE_EQ(s.even_dt(1e-2, 4e-4), 1e-2 / 25);

@@ -246,10 +246,13 @@ double DfsphSolver::stable_dt() const {
   return std::max(dt, 1e-6);
 }
 
-double DfsphSolver::even_dt(double remaining_s, double cap_s) const {
+int DfsphSolver::even_steps(double remaining_s, double cap_s) const {
   const double h = std::min(stable_dt(), cap_s);
-  const double n = std::max(1.0, std::ceil(remaining_s / h - 1e-9));
-  return remaining_s / n;
+  return std::max(1, static_cast<int>(std::ceil(remaining_s / h - 1e-9)));
+}
+
+double DfsphSolver::even_dt(double remaining_s, double cap_s) const {
+  return remaining_s / even_steps(remaining_s, cap_s);
 }
 
 // ---------------------------------------------------------------------------------------

@@ -113,6 +113,8 @@ class DfsphSolver {
   // Δv ∝ 1/Δt) and the warm start carries that step's inflated κ into the next one; at
   // d0 = 3.33 mm one remainder step of the tank's settle set the whole tank moving at 3 m/s.
   double even_dt(double remaining_s, double cap_s = 1.0) const;
+  // How many such equal steps cover remaining_s (even_dt = remaining_s / even_steps).
+  int even_steps(double remaining_s, double cap_s = 1.0) const;
   void step(double dt_s);
   const StepStats& last_stats() const { return stats_; }
   const StageTimes& stage_times() const { return times_; }

@@ -100,8 +100,8 @@ StepStatus FluidEnvironment::step(const BodyState& state, double dt_s, Wrench& w
   StepStatus status;
   if (carve_pending_) carve(state.pose);
   solver_.set_body_motion(state.pose, state.linear_velocity_mps, state.angular_velocity_radps);
-  const double h = solver_.even_dt(dt_s);
-  const int n = std::max(1, static_cast<int>(std::lround(dt_s / h)));
+  const int n = solver_.even_steps(dt_s);
+  const double h = dt_s / n;
   for (int k = 0; k < n; ++k) {
     solver_.step(h);
     const StepStats& s = solver_.last_stats();
