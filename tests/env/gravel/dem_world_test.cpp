@@ -57,6 +57,23 @@ TEST(DemWorld, RestingSphereOverlapMatchesHertz) {
   EXPECT_NEAR(r - w.position(0).z(), delta, 0.005 * delta);
 }
 
+// The pair kernel: a grain resting on a fixed grain of the same
+// size sits at the Hertz overlap of R* = r/2 under its weight.
+TEST(DemWorld, GrainOnAGrainOverlapMatchesHertz) {
+  DemMaterial m = test_material();
+  DemWorld w(m, DemBox{-0.05, 0.05, -0.05, 0.05, 0.0, 0.1}, DemSettings{});
+  const double r = 0.004;
+  w.add_fixed_particle(Vec3(0, 0, 0.03), r);
+  w.add_particle(Vec3(0, 0, 0.03 + 2.0 * r), r);
+  const double dt = w.default_time_step_s();
+  for (int k = 0; k < int(0.3 / dt); ++k) w.step(dt);
+  const double mg = w.mass(1) * 9.81;
+  const double delta =
+      std::pow(mg / (4.0 / 3.0 * w.pair_law().e_star_pa * std::sqrt(0.5 * r)), 2.0 / 3.0);
+  EXPECT_NEAR(2.0 * r - (w.position(1).z() - w.position(0).z()), delta, 0.005 * delta);
+  EXPECT_NEAR(w.position(1).x(), 0.0, 1e-12);
+}
+
 // Sphere thrown at the floor without gravity: rebound speed / impact speed = e.
 // dt_scale multiplies the default step.
 double floor_restitution(double e, double v_in, double dt_scale) {
