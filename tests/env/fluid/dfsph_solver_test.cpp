@@ -120,5 +120,80 @@ TEST(Dfsph, SameResultForOneAndTwoThreads) {
   EXPECT_EQ(a, b);
 }
 
+// The active window (FluidParams::active_margin_m): a box standing in resting water, the
+// fluid farther than the margin from it held. The held fluid stays where it is and the
+// solved fluid around the box stays at rest at its level: held particles push with their
+// hydrostatic pressure (with κ = 0 the solved fluid beside them lost half its pressure
+// gradient and sank by millimetres).
+constexpr double kWindowD0 = 0.01;
+const Vec3 kTankHi(0.3, 0.12, 0.07);
+
+DfsphSolver window_tank(double margin) {
+  FluidParams p;
+  p.spacing_m = kWindowD0;
+  p.active_margin_m = margin;
+  DfsphSolver s(p, Vec3::Zero(), Vec3(kTankHi.x(), kTankHi.y(), 0.15));
+  s.set_static_boundary(container_walls(p, Vec3::Zero(), Vec3(kTankHi.x(), kTankHi.y(), 0.12)));
+  s.set_body(sample_box_surface(Vec3(-0.02, -0.02, -0.04), Vec3(0.02, 0.02, 0.04), kWindowD0, false));
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Vec3(0.15, 0.06, 0.06);  // through the surface at 0.07
+  s.set_body_motion(pose, Vec3::Zero(), Vec3::Zero());
+  return s;
+}
+
+struct WindowRun {
+  double near_dz = 0.0;     // mean vertical drift of the fluid within 3 cm of the box
+  double held_moved = 0.0;  // largest displacement of a particle never solved
+  double max_speed = 0.0;
+  std::size_t active = 0;
+};
+
+WindowRun run_window(double margin, const std::vector<Vec3>& start) {
+  DfsphSolver s = window_tank(margin);
+  const Eigen::Isometry3d pose = s.body_pose();
+  s.set_fluid(start);
+  std::vector<char> solved(start.size(), 0);
+  WindowRun r;
+  for (int k = 0; k < 200; ++k) {
+    s.set_body_motion(pose, Vec3::Zero(), Vec3::Zero());
+    s.step(1e-3);
+    r.max_speed = std::max(r.max_speed, s.last_stats().max_speed_mps);
+    for (std::size_t i = 0; i < start.size(); ++i) solved[i] |= s.active(i) ? 1 : 0;
+  }
+  r.active = static_cast<std::size_t>(s.last_stats().active);
+  double dz = 0.0;
+  int near = 0;
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    if (!solved[i]) r.held_moved = std::max(r.held_moved, (s.position(i) - start[i]).norm());
+    if (std::abs(start[i].x() - 0.15) < 0.05 && std::abs(start[i].y() - 0.06) < 0.05) {
+      dz += s.position(i).z() - start[i].z();
+      ++near;
+    }
+  }
+  r.near_dz = dz / near;
+  return r;
+}
+
+TEST(Dfsph, ActiveWindowHoldsTheFarFluidAndKeepsTheNearFluidAtItsLevel) {
+  std::vector<Vec3> fluid;  // the tank with the box carved out, relaxed with it in place
+  for (const Vec3& x : fill_block(Vec3::Zero(), kTankHi, kWindowD0))
+    if (std::abs(x.x() - 0.15) > 0.025 || std::abs(x.y() - 0.06) > 0.025) fluid.push_back(x);
+  {
+    DfsphSolver s = window_tank(0.0);
+    s.set_fluid(fluid);
+    relax(s, 0.4);
+    for (std::size_t i = 0; i < fluid.size(); ++i) fluid[i] = s.position(i);
+  }
+  const WindowRun whole = run_window(0.0, fluid);
+  const WindowRun window = run_window(0.03, fluid);
+  EXPECT_EQ(whole.active, fluid.size());
+  EXPECT_GT(window.active, 0u);
+  EXPECT_LT(window.active, fluid.size() / 2);
+  EXPECT_EQ(window.held_moved, 0.0);
+  EXPECT_NEAR(window.near_dz, whole.near_dz, 3e-4)
+      << "whole tank " << whole.near_dz << " m, window " << window.near_dz << " m";
+  EXPECT_LT(window.max_speed, 2.0 * whole.max_speed + 0.01);
+}
+
 }  // namespace
 }  // namespace tarsus::fluid

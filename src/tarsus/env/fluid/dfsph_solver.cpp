@@ -156,6 +156,10 @@ void DfsphSolver::set_fluid(const std::vector<Vec3>& pos) {
     pz_[i] = pos[i].z();
   }
   touches_body_.assign(n, 0);
+  awake_.assign(n, 1);
+  surface_z_ = n ? *std::max_element(pz_.begin(), pz_.end()) : 0.0;
+  active_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) active_[i] = static_cast<std::int32_t>(i);
   for (auto* v : {&sx_, &sy_, &sz__}) v->assign(n, 0.0);
   nf_count_.assign(n, 0);
   nb_count_.assign(n, 0);
@@ -264,8 +268,11 @@ void DfsphSolver::pose_body() {
   const Eigen::Matrix3d rot = body_pose_.linear();
   const double m = kernel_.h;
   std::size_t n = n_static_;
+  body_posed_ = !body_local_.empty();
   for (std::size_t k = 0; k < body_local_.size(); ++k) {
     const Vec3 p = o + rot * body_local_[k];
+    body_lo_ = k == 0 ? p : body_lo_.cwiseMin(p);
+    body_hi_ = k == 0 ? p : body_hi_.cwiseMax(p);
     if (p.x() < lo_.x() - m || p.y() < lo_.y() - m || p.z() < lo_.z() - m ||
         p.x() > hi_.x() + m || p.y() > hi_.y() + m || p.z() > hi_.z() + m)
       continue;
@@ -281,6 +288,42 @@ void DfsphSolver::pose_body() {
   }
   n_boundary_active_ = n;
   boundary_grid_.build(bx_.data(), by_.data(), bz_.data(), n_boundary_active_);
+}
+
+// The particles solved this step: those inside the body's box grown by the margin (all of
+// them without a window or a body). One that leaves the window stops where it is, at rest:
+// fluid at rest density for the fluid still solved, counted in its density, held in place
+// (no term of its own in α_i), pushing with the pressure of its last solved step (see
+// pressure_solve). One that enters starts from rest with that pressure as its warm start.
+double DfsphSolver::held_kappa(std::size_t i) const {
+  return params_.gravity_mps2 * std::max(0.0, surface_z_ - pz_[i]);
+}
+
+void DfsphSolver::update_window() {
+  const std::size_t n = px_.size();
+  const double m = params_.active_margin_m;
+  active_.clear();
+  if (m <= 0.0 || !body_posed_) {
+    for (std::size_t i = 0; i < n; ++i) {
+      awake_[i] = 1;
+      active_.push_back(static_cast<std::int32_t>(i));
+    }
+  } else {
+    const Vec3 lo = body_lo_ - Vec3::Constant(m), hi = body_hi_ + Vec3::Constant(m);
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool in = px_[i] >= lo.x() && px_[i] <= hi.x() && py_[i] >= lo.y() &&
+                      py_[i] <= hi.y() && pz_[i] >= lo.z() && pz_[i] <= hi.z();
+      if (!in && awake_[i]) {  // held from now on
+        vx_[i] = vy_[i] = vz_[i] = 0.0;
+        kappa_[i] = 0.0;
+        touches_body_[i] = 0;
+      }
+      if (in && !awake_[i]) kappa_density_[i] = held_kappa(i);  // warm start: at rest
+      awake_[i] = in ? 1 : 0;
+      if (in) active_.push_back(static_cast<std::int32_t>(i));
+    }
+  }
+  stats_.active = static_cast<int>(active_.size());
 }
 
 // Neighbour lists and density in one sweep. The grids' points are gathered in cell order
@@ -309,9 +352,11 @@ void DfsphSolver::find_neighbours() {
   const CellGrid& fg = fluid_grid_;
   const CellGrid& bg = boundary_grid_;
   int truncated = 0;
+  const std::int64_t na = static_cast<std::int64_t>(active_.size());
+  const std::uint8_t* awake = awake_.data();
 #pragma omp parallel for schedule(static) reduction(+ : truncated)
-  for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
-    const std::size_t i = sz(ii);
+  for (std::int64_t a = 0; a < na; ++a) {
+    const std::size_t i = sz(active_[sz(a)]);
     const double xi = px_[i], yi = py_[i], zi = pz_[i];
     int ci, cj, ck;
     fg.cell_coords(xi, yi, zi, ci, cj, ck);
@@ -349,7 +394,8 @@ void DfsphSolver::find_neighbours() {
           gx += ax;
           gy += ay;
           gz += az;
-          s2 += ax * ax + ay * ay + az * az;
+          // A held neighbour does not respond to κ_i (as a boundary particle).
+          s2 += awake[q] ? ax * ax + ay * ay + az * az : 0.0;
         }
         const int b0 = bg.index(i_lo, j, k), b1 = bg.index(i_hi, j, k) + 1;
         for (std::int32_t s = bg.cell_start(b0); s < bg.cell_start(b1); ++s) {
@@ -393,10 +439,10 @@ void DfsphSolver::find_neighbours() {
 
 // adv_i = Σ_j V0 (v_i − v_j)·∇W_ij + Σ_b V_b (v_i − v_b)·∇W_ib   (= −(Dρ/Dt)/ρ0·(−1))
 void DfsphSolver::divergence_advection() {
-  const std::size_t n = px_.size();
+  const std::int64_t na = static_cast<std::int64_t>(active_.size());
 #pragma omp parallel for schedule(static)
-  for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
-    const std::size_t i = sz(ii);
+  for (std::int64_t a = 0; a < na; ++a) {
+    const std::size_t i = sz(active_[sz(a)]);
     const std::size_t fbase = i * kMaxFluidNeighbours, bbase = i * kMaxBoundaryNeighbours;
     double s = 0.0;
     for (int k = 0; k < nf_count_[i]; ++k) {
@@ -417,19 +463,18 @@ void DfsphSolver::divergence_advection() {
 
 void DfsphSolver::density_advection(double dt) {
   divergence_advection();
-  const std::size_t n = px_.size();
   // ρ*_i/ρ0 = ρ_i/ρ0 + Δt·Dρ/Dt/ρ0, only compression is corrected (free surface).
-  for (std::size_t i = 0; i < n; ++i) adv_[i] = std::max(rho_[i] + dt * adv_[i], 1.0) - 1.0;
+  for (const std::int32_t i : active_) adv_[sz(i)] = std::max(rho_[sz(i)] + dt * adv_[sz(i)], 1.0) - 1.0;
 }
 
 // Velocity update Δv_i = −Δt [Σ_j V0 (κ_i + κ_j) ∇W_ij + Σ_b V_b κ_i ∇W_ib]; the opposite
 // of the body part is the fluid's impulse on the body (Akinci 2012).
 void DfsphSolver::apply_kappa(double dt) {
-  const std::size_t n = px_.size();
+  const std::int64_t na = static_cast<std::int64_t>(active_.size());
   const Vec3 o = body_pose_.translation();
 #pragma omp parallel for schedule(static)
-  for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
-    const std::size_t i = sz(ii);
+  for (std::int64_t a = 0; a < na; ++a) {
+    const std::size_t i = sz(active_[sz(a)]);
     const std::size_t fbase = i * kMaxFluidNeighbours, bbase = i * kMaxBoundaryNeighbours;
     const double ki = kappa_[i];
     double sx = 0, sy = 0, sz_ = 0;
@@ -469,12 +514,12 @@ void DfsphSolver::apply_kappa(double dt) {
 }
 
 void DfsphSolver::divergence_solve(double dt) {
-  const std::size_t n = px_.size();
+  const std::size_t n = active_.size();
   divergence_advection();
   // Too few neighbours (free surface, spray): no divergence correction (as SPlisHSPlasH).
   auto clamp_adv = [&] {
-    for (std::size_t i = 0; i < n; ++i)
-      adv_[i] = (nf_count_[i] + nb_count_[i] < 20) ? 0.0 : std::max(adv_[i], 0.0);
+    for (const std::int32_t i : active_)
+      adv_[sz(i)] = (nf_count_[sz(i)] + nb_count_[sz(i)] < 20) ? 0.0 : std::max(adv_[sz(i)], 0.0);
   };
   clamp_adv();
   const int max_it = static_cast<int>(params_.max_iterations);
@@ -482,11 +527,12 @@ void DfsphSolver::divergence_solve(double dt) {
   double err = 0.0;
   for (; it < max_it; ++it) {
     err = 0.0;
-    for (std::size_t i = 0; i < n; ++i) err += adv_[i];
+    for (const std::int32_t i : active_) err += adv_[sz(i)];
     err = n ? dt * err / static_cast<double>(n) : 0.0;
     if (err <= params_.divergence_tolerance && it >= 1) break;
     // κ^v_i = (Dρ/Dt)_i α_i / Δt  (Alg. 2)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (const std::int32_t ii : active_) {
+      const std::size_t i = sz(ii);
       kappa_[i] = adv_[i] * factor_[i] / dt;
       kappa_sum_[i] += kappa_[i];
     }
@@ -499,7 +545,7 @@ void DfsphSolver::divergence_solve(double dt) {
 }
 
 void DfsphSolver::non_pressure_forces(double dt) {
-  const std::size_t n = px_.size();
+  const std::int64_t na = static_cast<std::int64_t>(active_.size());
   // Laminar viscosity (Morris et al. 1997 / Monaghan 2005): a_i = 2(d+2)ν Σ_j V_j
   // (v_ij·x_ij)/(|x_ij|² + 0.01H²) ∇W_ij, d = 3; boundary terms with v_b (no slip).
   // Walls and body see the same ν: at d0 = 5 mm their boundary layer is unresolved and
@@ -509,8 +555,8 @@ void DfsphSolver::non_pressure_forces(double dt) {
   const double g = params_.gravity_mps2;
   const Vec3 o = body_pose_.translation();
 #pragma omp parallel for schedule(static)
-  for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
-    const std::size_t i = sz(ii);
+  for (std::int64_t a = 0; a < na; ++a) {
+    const std::size_t i = sz(active_[sz(a)]);
     const std::size_t fbase = i * kMaxFluidNeighbours, bbase = i * kMaxBoundaryNeighbours;
     double ax = 0, ay = 0, az = -g;
     if (c_visc > 0.0) {
@@ -552,7 +598,8 @@ void DfsphSolver::non_pressure_forces(double dt) {
     ay_[i] = ay;
     az_[i] = az;
   }
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const std::int32_t ii : active_) {
+    const std::size_t i = sz(ii);
     vx_[i] += dt * ax_[i];
     vy_[i] += dt * ay_[i];
     vz_[i] += dt * az_[i];
@@ -560,27 +607,41 @@ void DfsphSolver::non_pressure_forces(double dt) {
 }
 
 void DfsphSolver::pressure_solve(double dt) {
-  const std::size_t n = px_.size();
+  const std::size_t n = active_.size();
   // Warm start (Bender & Koschier 2017, §4.4): half of the last step's accumulated κ
   // (p/ρ0, independent of Δt) is applied first; the iterations then only correct the rest.
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const std::int32_t ii : active_) {
+    const std::size_t i = sz(ii);
     kappa_[i] = 0.5 * kappa_density_[i];
     kappa_density_[i] = kappa_[i];
     kappa_sum_[i] += kappa_[i];
   }
+  // A held particle pushes with the hydrostatic pressure of its depth, once per step (what
+  // a solved particle at rest there applies over a step); κ = 0 in the corrections. With
+  // κ = 0 the fluid beside the held wall lacked half its pressure gradient and sank (the
+  // window's water level fell ~6 mm, and a plate's hydrostatic push with it); with the
+  // pressure of its last solved step, the dynamic pressure near the leg stayed frozen in.
+  const bool window = active_.size() < px_.size();
+  if (window)
+    for (std::size_t i = 0; i < px_.size(); ++i)
+      if (!awake_[i]) kappa_[i] = held_kappa(i);
   apply_kappa(dt);
+  if (window)
+    for (std::size_t i = 0; i < px_.size(); ++i)
+      if (!awake_[i]) kappa_[i] = 0.0;
   density_advection(dt);
   const int max_it = static_cast<int>(params_.max_iterations);
   int it = 0;
   double err = 0.0;
   for (; it < max_it; ++it) {
     err = 0.0;
-    for (std::size_t i = 0; i < n; ++i) err += adv_[i];
+    for (const std::int32_t i : active_) err += adv_[sz(i)];
     err = n ? err / static_cast<double>(n) : 0.0;
     if (err <= params_.density_tolerance && it >= 2) break;
     // κ_i = (ρ*_i/ρ0 − 1) α_i / Δt²  (Alg. 3)
     const double inv_dt2 = 1.0 / (dt * dt);
-    for (std::size_t i = 0; i < n; ++i) {
+    for (const std::int32_t ii : active_) {
+      const std::size_t i = sz(ii);
       kappa_[i] = adv_[i] * factor_[i] * inv_dt2;
       kappa_sum_[i] += kappa_[i];
       kappa_density_[i] += kappa_[i];
@@ -593,11 +654,11 @@ void DfsphSolver::pressure_solve(double dt) {
 }
 
 void DfsphSolver::integrate(double dt) {
-  const std::size_t n = px_.size();
   int escaped = 0;
   bool finite = true;
   double vmax2 = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const std::int32_t ii : active_) {
+    const std::size_t i = sz(ii);
     px_[i] += dt * vx_[i];
     py_[i] += dt * vy_[i];
     pz_[i] += dt * vz_[i];
@@ -630,7 +691,8 @@ void DfsphSolver::integrate(double dt) {
     next.linear() = Eigen::AngleAxisd(wn * dt, body_w_ / wn).toRotationMatrix() * body_pose_.linear();
   body_pose_ = next;
   // Serial, index-ordered reduction of the body impulse.
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const std::int32_t ii : active_) {
+    const std::size_t i = sz(ii);
     if (!touches_body_[i]) continue;
     impulse_ += Vec3(jfx_[i], jfy_[i], jfz_[i]);
     angular_impulse_ += Vec3(jtx_[i], jty_[i], jtz_[i]);
@@ -649,6 +711,7 @@ void DfsphSolver::step(double dt) {
   stats_.dt_s = dt;
   auto t = Clock::now();
   pose_body();
+  update_window();
   times_.boundary_s += seconds_since(t);
   t = Clock::now();
   find_neighbours();  // and the density with the DFSPH factor

@@ -39,6 +39,7 @@ struct StepStats {
   double max_speed_mps = 0.0;
   int truncated_neighbours = 0;   // particles whose neighbour list overflowed (should be 0)
   int escaped = 0;                // particles put back into the domain by the safety net
+  int active = 0;                 // fluid particles solved (the active window; all without one)
   bool finite = true;
 };
 
@@ -125,6 +126,8 @@ class DfsphSolver {
   void take_body_impulse(Vec3& impulse_ns, Vec3& angular_impulse_nms);
 
   std::size_t fluid_count() const { return px_.size(); }
+  // Whether particle i was solved in the last step (FluidParams::active_margin_m).
+  bool active(std::size_t i) const { return awake_[i] != 0; }
   std::size_t boundary_count() const { return bx_.size(); }
   std::size_t static_boundary_count() const { return n_static_; }
   std::size_t body_particle_count() const { return body_local_.size(); }
@@ -147,6 +150,9 @@ class DfsphSolver {
 
  private:
   void pose_body();
+  void update_window();
+  // κ = p/ρ0 of a held particle: hydrostatic below the surface of the fluid as set.
+  double held_kappa(std::size_t i) const;
   void find_neighbours();
   void divergence_solve(double dt);
   void non_pressure_forces(double dt);
@@ -170,6 +176,13 @@ class DfsphSolver {
   // Per-particle impulse on the body in this step (n): force and moment parts.
   std::vector<double> jfx_, jfy_, jfz_, jtx_, jty_, jtz_;
   std::vector<std::uint8_t> touches_body_;
+  // The active window: the particles solved this step, ascending (all of them without a
+  // window); awake_ (n) flags them. A held particle is at rest with κ = 0.
+  std::vector<std::int32_t> active_;
+  std::vector<std::uint8_t> awake_;
+  Vec3 body_lo_ = Vec3::Zero(), body_hi_ = Vec3::Zero();  // posed body's box (world)
+  bool body_posed_ = false;
+  double surface_z_ = 0.0;  // highest fluid particle of set_fluid (the resting surface)
   std::vector<double> sx_, sy_, sz__;  // (n) positions in the fluid grid's cell order
   // Neighbour lists (n × cap) with cached ∇W (float).
   std::vector<std::int32_t> nf_count_, nb_count_;

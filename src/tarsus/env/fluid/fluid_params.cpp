@@ -47,6 +47,7 @@ const Range kRanges[] = {
     {"divergence_tolerance", &FluidParams::divergence_tolerance, 1e-6, 0.1, false, ""},
     {"max_iterations", &FluidParams::max_iterations, 1.0, 10000.0, false, ""},
     {"boundary_offset", &FluidParams::boundary_offset, 0.0, 1.0, false, " (× spacing)"},
+    {"active_margin_m", &FluidParams::active_margin_m, 0.0, 10.0, false, " m (0: whole tank)"},
 };
 
 }  // namespace

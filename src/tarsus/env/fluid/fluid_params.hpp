@@ -26,6 +26,11 @@ struct FluidParams {
   // Boundary particles sit this·d0 inside the solid; 0.35 calibrated so the submerged box's
   // buoyancy matches Archimedes (0.5, the naive value, gives −7.5 %).
   double boundary_offset = 0.35;
+  // Active window (docs/fluid.md, "The active window"): fluid farther than this from the
+  // body's bounding box is held at rest, as a wall of fluid at rest density (no motion, no
+  // pressure of its own), and only the fluid inside is solved; it moves with the body.
+  // 0: the whole tank is solved. The probes always solve the whole tank.
+  double active_margin_m = 0.04;
 };
 
 std::vector<std::string> fluid_preset_names();

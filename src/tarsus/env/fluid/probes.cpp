@@ -12,6 +12,12 @@ namespace tarsus::fluid {
 
 namespace {
 
+// The probes measure the water model itself: the whole tank is solved (no active window).
+FluidParams whole_tank(FluidParams p) {
+  p.active_margin_m = 0.0;
+  return p;
+}
+
 using Clock = std::chrono::steady_clock;
 
 double round_to(double v, double s) { return std::max(s, std::round(v / s) * s); }
@@ -105,7 +111,7 @@ RestingColumnResult resting_column(const FluidParams& p, const RestingColumnOpti
   const auto t0 = Clock::now();
   const double d0 = p.spacing_m, w = round_to(o.width_m, d0), hgt = round_to(o.height_m, d0);
   const Vec3 lo(-0.5 * w, -0.5 * w, 0.0), hi(0.5 * w, 0.5 * w, hgt);
-  DfsphSolver s(p, lo, Vec3(hi.x(), hi.y(), hgt + 0.1));
+  DfsphSolver s(whole_tank(p), lo, Vec3(hi.x(), hi.y(), hgt + 0.1));
   s.set_fluid(fill_block(lo, hi, d0));
   s.set_static_boundary(container_walls(p, lo, Vec3(hi.x(), hi.y(), hgt + 0.05)));
   relax(s, o.settle_s);
@@ -176,7 +182,7 @@ SubmergedBoxResult submerged_box(const FluidParams& p, const SubmergedBoxOptions
   const Vec3 box_hi(half.x(), half.y(), -o.depth_m);
   const Vec3 lo(-half.x() - margin, -half.y() - margin, box_lo.z() - bottom);
   const Vec3 hi(half.x() + margin, half.y() + margin, 0.0);
-  DfsphSolver s(p, lo, Vec3(hi.x(), hi.y(), 0.1));
+  DfsphSolver s(whole_tank(p), lo, Vec3(hi.x(), hi.y(), 0.1));
   s.set_fluid(without(fill_block(lo, hi, d0), box_lo, box_hi));
   s.set_static_boundary(container_walls(p, lo, Vec3(hi.x(), hi.y(), 0.05)));
   const double off = p.boundary_offset * d0;
@@ -214,7 +220,7 @@ DamBreakResult dam_break(const FluidParams& p, const DamBreakOptions& o) {
   const double length = o.length_factor * a;
   const Vec3 lo(0, 0, 0);
   const Vec3 hi(length, o.thickness_m, 3.0 * a);
-  DfsphSolver s(p, lo, Vec3(length, o.thickness_m, 4.0 * a));
+  DfsphSolver s(whole_tank(p), lo, Vec3(length, o.thickness_m, 4.0 * a));
   s.set_fluid(fill_block(lo, Vec3(a, o.thickness_m, 2.0 * a), d0));
   s.set_static_boundary(container_walls(p, lo, hi));
   DamBreakResult r;
@@ -285,7 +291,7 @@ PlateDragResult plate_drag(const FluidParams& p, const PlateDragOptions& o) {
   const double lx = o.distance_m + 2.0 * (2.5 * o.side_m + o.thickness_m);
   const Vec3 lo(-0.5 * lx, -0.5 * o.tank_y_m, -o.water_depth_m);
   const Vec3 hi(0.5 * lx, 0.5 * o.tank_y_m, 0.0);
-  DfsphSolver s(p, lo, Vec3(hi.x(), hi.y(), 0.1));
+  DfsphSolver s(whole_tank(p), lo, Vec3(hi.x(), hi.y(), 0.1));
   const double x0 = -0.5 * o.distance_m;
   const Vec3 half(0.5 * o.thickness_m, 0.5 * o.side_m, 0.5 * o.side_m);
   const Vec3 c(x0, 0.0, -o.depth_m);

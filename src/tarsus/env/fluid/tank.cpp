@@ -65,7 +65,9 @@ void relax(DfsphSolver& solver, double time_s) {
 std::uint64_t tank_hash(const FluidParams& p, const TankSpec& t) {
   std::ostringstream os;
   os.precision(17);
-  os << "v" << kVersion << fluid_to_toml(p) << t.size_x_m << ' ' << t.size_y_m << ' ' << t.depth_m
+  FluidParams relaxing = p;
+  relaxing.active_margin_m = 0.0;  // the relaxation has no body: the window plays no part
+  os << "v" << kVersion << fluid_to_toml(relaxing) << t.size_x_m << ' ' << t.size_y_m << ' ' << t.depth_m
      << ' ' << t.freeboard_m << ' ' << t.relax_time_s;
   const std::string s = os.str();
   return fnv(1469598103934665603ull, s.data(), s.size());
