@@ -4,8 +4,11 @@
 //   BM_FluidLegSegment   the real stride's kinematics (commanded joint angles) of the
 //                        good_seed1 leg, control steps [start, start + n), fluid only: the
 //                        quick figure for profiling (callgrind) and for comparing changes.
-//   BM_FluidLegStride    one full 3000-step stride (evaluate_stride) of the same leg: the
-//                        issue's figure (target: median ≤ 60 s of one core).
+//   BM_FluidLegStride    one full 3000-step stride (evaluate_stride) of the same leg.
+//   BM_FluidStockLeg/K   the figure: one whole evaluation (voxels, FEA screen,
+//                        stride) of stock leg K of baselines/*.stl (0 cylinder, 1 square
+//                        rod, 2 paddle, 3 fork) in the default water; target: median over
+//                        the four legs ≤ 60 s of one core.
 // Counters: processor time (CLOCK_PROCESS_CPUTIME_ID) per stride / per control step,
 // particles, mean fluid step, solver iterations per fluid step and the stage split.
 #include <benchmark/benchmark.h>
@@ -25,8 +28,11 @@
 #include "tarsus/robot/gait.hpp"
 #include "tarsus/robot/kinematics.hpp"
 #include "tarsus/shape/mass_properties.hpp"
+#include "tarsus/shape/mesh_io.hpp"
+#include "tarsus/shape/mesh_voxelize.hpp"
 #include "tarsus/shape/surface.hpp"
 #include "tarsus/shape/voxelize.hpp"
+#include "tarsus/sim/evaluate.hpp"
 #include "tarsus/sim/stride.hpp"
 
 namespace {
@@ -43,6 +49,7 @@ void fluid_counters(benchmark::State& state, const fluid::FluidEnvironment& env)
   state.counters["body_particles"] = static_cast<double>(env.solver().body_particle_count());
   state.counters["mean_dt_ms"] = 1e3 * s.mean_dt_s();
   state.counters["fluid_steps"] = static_cast<double>(s.sub_steps);
+  state.counters["solved_per_step"] = s.mean_solved();  // the active window's fluid
   state.counters["density_it"] = static_cast<double>(s.density_iterations) / fs;
   state.counters["divergence_it"] = static_cast<double>(s.divergence_iterations) / fs;
   const double tot = t.total() > 0 ? t.total() : 1.0;
@@ -164,6 +171,28 @@ void BM_FluidLegStride(benchmark::State& state) {
   fluid_counters(state, as_fluid(*env));
 }
 BENCHMARK(BM_FluidLegStride)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_FluidStockLeg(benchmark::State& state) {
+  static const char* const kLegs[] = {"cylinder_round_foot", "square_rod", "paddle_foot",
+                                      "forked_foot"};
+  const TriangleMesh mesh = read_mesh_file(bench::stock_leg_path(kLegs[state.range(0)]));
+  const EvaluationConfig config;
+  const VoxelGrid grid = voxelize_mesh(mesh, config.voxelize);
+  auto env = bench_fluid_env();
+  for (auto _ : state) {  // the stride resets the environment
+    const double c0 = cpu_seconds();
+    const GenomeEvaluation ev = evaluate_leg_detailed(grid, &mesh, config, *env);
+    const double cpu = cpu_seconds() - c0;
+    state.SetIterationTime(cpu);
+    state.SetLabel(kLegs[state.range(0)]);
+    state.counters["cpu_s"] = cpu;
+    state.counters["fitness"] = ev.record.fitness;
+    state.counters["env_tau_mean_nm"] = ev.record.env_torque_mean_nm;
+    if (!ev.record.ok()) state.SkipWithError(ev.record.reject_reason.c_str());
+  }
+  fluid_counters(state, as_fluid(*env));
+}
+BENCHMARK(BM_FluidStockLeg)->DenseRange(0, 3)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
 
 }  // namespace
 

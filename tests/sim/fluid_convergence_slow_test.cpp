@@ -22,6 +22,8 @@
 #include "tarsus/core/file_io.hpp"
 #include "tarsus/env/fluid/fluid_environment.hpp"
 #include "tarsus/genome/genome_json.hpp"
+#include "tarsus/shape/mesh_io.hpp"
+#include "tarsus/shape/mesh_voxelize.hpp"
 #include "tarsus/sim/evaluate.hpp"
 
 namespace tarsus {
@@ -107,6 +109,38 @@ TEST(FluidConvergence, RefiningSpacing1p5xChangesStrideTorqueByLessThan10Percent
   std::printf("d0 3.33 mm: tau %.5f N·m  env %.5f N·m  %zu particles  %.1f s cpu\n", fine.tau,
               fine.env, fine.particles, fine.cpu);
   std::printf("relative change: tau %.4f  env part %.4f\n", rel, rel_env);
+  EXPECT_LT(rel, 0.10);
+}
+
+// The whole stride in the default tank, solved in the active window (FluidParams::
+// active_margin_m, on by default), at both spacings: the stock forked foot.
+TEST(FluidConvergence, WholeStrideInTheActiveWindowChangesByLessThan10Percent) {
+  const std::string path = std::string(TARSUS_TEST_DATA_DIR) + "/../../baselines/forked_foot.stl";
+  const TriangleMesh mesh = read_mesh_file(path);
+  EvaluationConfig cfg;
+  const VoxelGrid grid = voxelize_mesh(mesh, cfg.voxelize);
+  double tau[2], env[2], cpu[2];
+  std::size_t n[2];
+  const char* presets[2] = {"water", "water-fine"};
+  for (int k = 0; k < 2; ++k) {
+    fluid::FluidEnvironment water(fluid::fluid_preset(presets[k]));
+    const double c0 = cpu_s();
+    const GenomeEvaluation e = evaluate_leg_detailed(grid, &mesh, cfg, water);
+    cpu[k] = cpu_s() - c0;
+    ASSERT_EQ(e.record.status, EvalStatus::kOk) << e.record.reject_reason;
+    EXPECT_EQ(water.stats().escaped, 0);
+    tau[k] = e.record.torque_mean_nm;
+    env[k] = e.record.env_torque_mean_nm;
+    n[k] = water.solver().fluid_count();
+  }
+  std::printf("whole stride, forked_foot.stl, default tank, active margin %.3f m\n",
+              fluid::fluid_preset("water").active_margin_m);
+  for (int k = 0; k < 2; ++k)
+    std::printf("%-10s tau %.5f N·m  env %.5f N·m  %zu particles  %.1f s cpu (with the FEA screen)\n",
+                presets[k], tau[k], env[k], n[k], cpu[k]);
+  const double rel = std::abs(tau[1] - tau[0]) / tau[1];
+  std::printf("relative change: tau %.4f  env part %.4f\n", rel,
+              std::abs(env[1] - env[0]) / env[1]);
   EXPECT_LT(rel, 0.10);
 }
 

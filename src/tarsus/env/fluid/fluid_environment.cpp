@@ -107,6 +107,7 @@ StepStatus FluidEnvironment::step(const BodyState& state, double dt_s, Wrench& w
     const StepStats& s = solver_.last_stats();
     stats_.density_iterations += s.density_iterations;
     stats_.divergence_iterations += s.divergence_iterations;
+    stats_.solved_particle_steps += s.active;
     stats_.escaped += s.escaped;
     if (!s.finite) {
       status.ok = false;

@@ -21,9 +21,13 @@ struct FluidEnvStats {
   long long sub_steps = 0;
   long long density_iterations = 0;
   long long divergence_iterations = 0;
+  long long solved_particle_steps = 0;  // Σ over sub-steps of the fluid solved (active window)
   double simulated_s = 0.0;
   int escaped = 0;
   double mean_dt_s() const { return sub_steps ? simulated_s / static_cast<double>(sub_steps) : 0; }
+  double mean_solved() const {
+    return sub_steps ? static_cast<double>(solved_particle_steps) / static_cast<double>(sub_steps) : 0;
+  }
 };
 
 class FluidEnvironment final : public Environment {
