@@ -290,15 +290,15 @@ void DfsphSolver::pose_body() {
   boundary_grid_.build(bx_.data(), by_.data(), bz_.data(), n_boundary_active_);
 }
 
-// The particles solved this step: those inside the body's box grown by the margin (all of
-// them without a window or a body). One that leaves the window stops where it is, at rest:
-// fluid at rest density for the fluid still solved, counted in its density, held in place
-// (no term of its own in α_i), pushing with the pressure of its last solved step (see
-// pressure_solve). One that enters starts from rest with that pressure as its warm start.
 double DfsphSolver::held_kappa(std::size_t i) const {
   return params_.gravity_mps2 * std::max(0.0, surface_z_ - pz_[i]);
 }
 
+// The particles solved this step: those inside the body's box grown by the margin (all of
+// them without a window or a body). One that leaves the window stops where it is, at rest:
+// fluid at rest density for the fluid still solved, counted in its density, held in place
+// (no term of its own in α_i), pushing with the hydrostatic pressure of its depth (see
+// pressure_solve). One that enters starts from rest with that pressure as its warm start.
 void DfsphSolver::update_window() {
   const std::size_t n = px_.size();
   const double m = params_.active_margin_m;

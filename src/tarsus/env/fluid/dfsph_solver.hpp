@@ -4,6 +4,8 @@
 //
 // One step (STYLE 3) is the recipe
 //   boundary      body particles posed (kinematic), culled to the domain
+//   window        the fluid to solve: within FluidParams::active_margin_m of the body's
+//                 box (all of it without a margin or a body); the rest is held at rest
 //   neighbours    cell lists (counting sort, cell = support H), per-particle lists with
 //                 cached kernel gradients (fluid–fluid and fluid–boundary), and in the
 //                 same sweep the density ρ_i/ρ0 = Σ_j V0 W_ij + Σ_b V_b W_ib and the
@@ -177,7 +179,8 @@ class DfsphSolver {
   std::vector<double> jfx_, jfy_, jfz_, jtx_, jty_, jtz_;
   std::vector<std::uint8_t> touches_body_;
   // The active window: the particles solved this step, ascending (all of them without a
-  // window); awake_ (n) flags them. A held particle is at rest with κ = 0.
+  // window); awake_ (n) flags them. A held particle is at rest and pushes with its
+  // hydrostatic κ in the density solver's warm-start pass only (κ = 0 otherwise).
   std::vector<std::int32_t> active_;
   std::vector<std::uint8_t> awake_;
   Vec3 body_lo_ = Vec3::Zero(), body_hi_ = Vec3::Zero();  // posed body's box (world)
