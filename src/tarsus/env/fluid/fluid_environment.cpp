@@ -1,6 +1,8 @@
 #include "tarsus/env/fluid/fluid_environment.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 #include "tarsus/core/error.hpp"
@@ -8,11 +10,44 @@
 
 namespace tarsus::fluid {
 
+namespace {
+
+// Morton (Z-order) key of the d0-lattice cell of p: nearby particles get nearby indices, so a
+// box of the tank (the active window) is a few long runs of the particle order.
+std::uint64_t morton_key(const Vec3& p, const Vec3& lo, double d0) {
+  auto spread = [](std::uint64_t v) {  // 21 bits → every third bit
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  };
+  auto cell = [&](double x, double l) {
+    return static_cast<std::uint64_t>(std::max(0.0, std::floor((x - l) / d0)));
+  };
+  return spread(cell(p.x(), lo.x())) | spread(cell(p.y(), lo.y())) << 1 |
+         spread(cell(p.z(), lo.z())) << 2;
+}
+
+void sort_spatially(std::vector<Vec3>& pts, const Vec3& lo, double d0) {
+  std::vector<std::pair<std::uint64_t, std::size_t>> key(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) key[i] = {morton_key(pts[i], lo, d0), i};
+  std::sort(key.begin(), key.end());
+  std::vector<Vec3> out(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) out[i] = pts[key[i].second];
+  pts.swap(out);
+}
+
+}  // namespace
+
 FluidEnvironment::FluidEnvironment(FluidParams params, TankSpec tank, std::string cache_dir)
     : params_(std::move(params)), tank_(tank), scene_(make_tank_scene(params_, tank_)),
       solver_(params_, scene_.domain_lo, scene_.domain_hi) {
   validate_fluid(params_, "fluid");
   relaxed_ = relaxed_tank(params_, tank_, cache_dir, &from_cache_);
+  sort_spatially(relaxed_, scene_.domain_lo, params_.spacing_m);
   solver_.set_static_boundary(scene_.walls);
   reset();
 }
