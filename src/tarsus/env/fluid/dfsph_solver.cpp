@@ -313,12 +313,12 @@ void DfsphSolver::update_window() {
     for (std::size_t i = 0; i < n; ++i) {
       const bool in = px_[i] >= lo.x() && px_[i] <= hi.x() && py_[i] >= lo.y() &&
                       py_[i] <= hi.y() && pz_[i] >= lo.z() && pz_[i] <= hi.z();
-      if (!in && awake_[i]) {  // held from now on
+      if (!in && awake_[i]) {  // held from now on, where it stands: its κ stays valid
         vx_[i] = vy_[i] = vz_[i] = 0.0;
         kappa_[i] = 0.0;
+        kappa_density_[i] = held_kappa(i);  // also its warm start when it enters again
         touches_body_[i] = 0;
       }
-      if (in && !awake_[i]) kappa_density_[i] = held_kappa(i);  // warm start: at rest
       awake_[i] = in ? 1 : 0;
       if (in) active_.push_back(static_cast<std::int32_t>(i));
     }
@@ -624,7 +624,7 @@ void DfsphSolver::pressure_solve(double dt) {
   const bool window = active_.size() < px_.size();
   if (window)
     for (std::size_t i = 0; i < px_.size(); ++i)
-      if (!awake_[i]) kappa_[i] = held_kappa(i);
+      if (!awake_[i]) kappa_[i] = kappa_density_[i];  // its hydrostatic κ (update_window)
   apply_kappa(dt);
   if (window)
     for (std::size_t i = 0; i < px_.size(); ++i)

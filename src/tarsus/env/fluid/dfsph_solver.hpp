@@ -180,7 +180,8 @@ class DfsphSolver {
   std::vector<std::uint8_t> touches_body_;
   // The active window: the particles solved this step, ascending (all of them without a
   // window); awake_ (n) flags them. A held particle is at rest and pushes with its
-  // hydrostatic κ in the density solver's warm-start pass only (κ = 0 otherwise).
+  // hydrostatic κ, kept in kappa_density_, in the density solver's warm-start pass only
+  // (κ = 0 otherwise).
   std::vector<std::int32_t> active_;
   std::vector<std::uint8_t> awake_;
   Vec3 body_lo_ = Vec3::Zero(), body_hi_ = Vec3::Zero();  // posed body's box (world)
