@@ -173,9 +173,8 @@ void BM_FluidLegStride(benchmark::State& state) {
 BENCHMARK(BM_FluidLegStride)->Unit(benchmark::kSecond)->Iterations(1);
 
 void BM_FluidStockLeg(benchmark::State& state) {
-  static const char* const kLegs[] = {"cylinder_round_foot", "square_rod", "paddle_foot",
-                                      "forked_foot"};
-  const TriangleMesh mesh = read_mesh_file(bench::stock_leg_path(kLegs[state.range(0)]));
+  const char* const leg = bench::kStockLegs[state.range(0)];
+  const TriangleMesh mesh = read_mesh_file(bench::stock_leg_path(leg));
   const EvaluationConfig config;
   const VoxelGrid grid = voxelize_mesh(mesh, config.voxelize);
   auto env = bench_fluid_env();
@@ -184,7 +183,7 @@ void BM_FluidStockLeg(benchmark::State& state) {
     const GenomeEvaluation ev = evaluate_leg_detailed(grid, &mesh, config, *env);
     const double cpu = cpu_seconds() - c0;
     state.SetIterationTime(cpu);
-    state.SetLabel(kLegs[state.range(0)]);
+    state.SetLabel(leg);
     state.counters["cpu_s"] = cpu;
     state.counters["fitness"] = ev.record.fitness;
     state.counters["env_tau_mean_nm"] = ev.record.env_torque_mean_nm;

@@ -65,10 +65,9 @@ void BM_GravelStride(benchmark::State& state) {
 BENCHMARK(BM_GravelStride)->Iterations(1)->Repetitions(3)->UseManualTime()->Unit(benchmark::kSecond);
 
 void BM_GravelStockLeg(benchmark::State& state) {
-  static const char* const kLegs[] = {"cylinder_round_foot", "square_rod", "paddle_foot",
-                                      "forked_foot"};
+  const char* const leg = tarsus::bench::kStockLegs[state.range(0)];
   const tarsus::TriangleMesh mesh =
-      tarsus::read_mesh_file(tarsus::bench::stock_leg_path(kLegs[state.range(0)]));
+      tarsus::read_mesh_file(tarsus::bench::stock_leg_path(leg));
   const tarsus::EvaluationConfig config;
   const tarsus::VoxelGrid grid = tarsus::voxelize_mesh(mesh, config.voxelize);
   GravelEnvironmentOptions o;  // default bed: cached in the default cache dir
@@ -78,7 +77,7 @@ void BM_GravelStockLeg(benchmark::State& state) {
     const tarsus::GenomeEvaluation ev = tarsus::evaluate_leg_detailed(grid, &mesh, config, env);
     const double cpu = tarsus::bench::cpu_seconds() - c0;
     state.SetIterationTime(cpu);
-    state.SetLabel(kLegs[state.range(0)]);
+    state.SetLabel(leg);
     state.counters["cpu_s"] = cpu;
     state.counters["sim_s"] = ev.record.time_sim_s;
     state.counters["fitness"] = ev.record.fitness;

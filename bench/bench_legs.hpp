@@ -33,6 +33,10 @@ inline Leg leg_from_genome(const std::string& file) {
   return leg;
 }
 
+// The stock legs of `tarsus baseline`, in the order of the BM_*StockLeg/K arguments.
+inline constexpr const char* kStockLegs[] = {"cylinder_round_foot", "square_rod", "paddle_foot",
+                                             "forked_foot"};
+
 // <repo>/baselines/<name>.stl (the stock legs of `tarsus baseline`).
 inline std::string stock_leg_path(const std::string& name) {
   const std::string here = __FILE__;
