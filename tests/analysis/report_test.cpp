@@ -27,6 +27,24 @@ nlohmann::json embedded_json(const std::string& html) {
   return nlohmann::json::parse(html.substr(a + open.size(), b - a - open.size()));
 }
 
+TEST(Report, SaysWhichRepeatsAreUnfinished) {
+  const fs::path dir = fs::temp_directory_path() / "tarsus_analysis_report_unfinished";
+  toy::write_toy_run(dir, {"a"}, 2, 2);
+  {
+    // Repeat 1 as a run still going: started for 5 generations, 2 stored, not done.
+    tarsus::run::ExperimentStore store((dir / "experiment.sqlite").string(), false);
+    store.db().exec("UPDATE runs SET generations_target = 5, status = 'running' WHERE repeat = 1");
+  }
+  const ExperimentData data = load_experiment({dir.string()});
+  const std::string html = report_html(toy_comparison(data), data, "{{FITNESS_TABLE}}");
+  EXPECT_NE(html.find("a: 1 unfinished, their last stored generation taken as final: a r1 at 2/5"),
+            std::string::npos)
+      << html;
+  toy::write_toy_run(dir, {"a"}, 2, 2);  // finished: no such note
+  const ExperimentData done = load_experiment({dir.string()});
+  EXPECT_EQ(report_html(toy_comparison(done), done, "{{FITNESS_TABLE}}").find("unfinished"), std::string::npos);
+}
+
 TEST(Report, WritesPageAssetsAndLegs) {
   const fs::path dir = fs::temp_directory_path() / "tarsus_analysis_report_run";
   const fs::path out = fs::temp_directory_path() / "tarsus_analysis_report_out";
