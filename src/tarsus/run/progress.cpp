@@ -19,18 +19,16 @@ std::string format_duration(double s) {
 }
 
 ProgressPrinter::ProgressPrinter(std::ostream& out, bool terminal, std::string label)
-    : out_(out), terminal_(terminal), label_(std::move(label)), start_(std::chrono::steady_clock::now()) {}
+    : out_(out), terminal_(terminal), label_(std::move(label)) {}
 
 void ProgressPrinter::operator()(const GenerationReport& rep, int total) {
   const int g = rep.stats.generation;
-  if (first_generation_ < 0) {
-    first_generation_ = g;
-    start_ = std::chrono::steady_clock::now();
-  }
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const int done = g - first_generation_ + 1;
-  const double eta = done > 0 ? elapsed / done * (total - g) : NAN;
+  // ETA from the generations' own wall times (mean × generations left). Timing from the
+  // first report instead left out the first generation this process computed, so a resumed
+  // run (whose first report comes after an hour of gravel) said "eta 0s".
+  wall_sum_s_ += rep.wall_s;
+  ++reports_;
+  const double eta = wall_sum_s_ > 0.0 ? wall_sum_s_ / reports_ * (total - g) : NAN;
   char best[32];
   if (std::isfinite(rep.stats.best))
     std::snprintf(best, sizeof best, "%.6g", rep.stats.best);

@@ -2,7 +2,6 @@
 // Progress of a run on stderr: on a terminal a one-line bar redrawn in place
 // ("[#####.....] gen 12/100  best 3.21  ETA 1m20s"), otherwise one plain line per
 // generation, so logs stay readable.
-#include <chrono>
 #include <ostream>
 #include <string>
 
@@ -20,8 +19,8 @@ class ProgressPrinter {
   std::ostream& out_;
   bool terminal_;
   std::string label_;
-  std::chrono::steady_clock::time_point start_;
-  int first_generation_ = -1;
+  double wall_sum_s_ = 0.0;  // wall time of the generations reported so far
+  int reports_ = 0;
   bool drawn_ = false;
 };
 
