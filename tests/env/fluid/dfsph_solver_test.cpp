@@ -63,26 +63,32 @@ TEST(Akinci, PlaneVolumesAreUniformAndPositive) {
 }
 
 // The neighbour sweep computes the density (fused with the list build): it must equal the
-// brute-force Σ V0 W over all fluid pairs plus Σ V_b W over the wall particles.
+// brute-force Σ V0 W over all fluid pairs plus Σ V_b W over the wall particles, also for the
+// widest kernel a preset may ask for (H = 3 d0, ~113 neighbours: the lists were a fixed 64
+// long and silently dropped the rest).
 TEST(Dfsph, DensityOfTheNeighbourSweepMatchesBruteForce) {
-  FluidParams p;
-  p.spacing_m = 0.01;
-  const Vec3 lo(0, 0, 0), hi(0.06, 0.05, 0.05);
-  DfsphSolver s(p, lo, Vec3(0.06, 0.05, 0.1));
-  std::vector<Vec3> fluid = fill_block(lo, hi, p.spacing_m);
-  for (std::size_t i = 0; i < fluid.size(); ++i)  // off the lattice, deterministically
-    fluid[i] += 1e-3 * Vec3(std::sin(1.0 * i), std::cos(2.0 * i), std::sin(3.0 * i));
-  const std::vector<Vec3> walls = container_walls(p, lo, Vec3(0.06, 0.05, 0.1));
-  s.set_fluid(fluid);
-  s.set_static_boundary(walls);
-  s.step(1e-4);  // rho_ is of the positions at the start of the step (the fluid vector)
-  const CubicSplineKernel w(s.support_m());
-  const std::vector<double> vol = akinci_volumes(walls, s.support_m(), p.spacing_m);
-  for (std::size_t i = 0; i < fluid.size(); ++i) {
-    double d = 0.0;
-    for (const Vec3& q : fluid) d += s.particle_volume_m3() * w.W((fluid[i] - q).norm());
-    for (std::size_t b = 0; b < walls.size(); ++b) d += vol[b] * w.W((fluid[i] - walls[b]).norm());
-    EXPECT_NEAR(s.density_ratio(i), d, 1e-9) << i;
+  for (const double support : {2.0, 3.0}) {
+    FluidParams p;
+    p.spacing_m = 0.01;
+    p.support_factor = support;
+    const Vec3 lo(0, 0, 0), hi(0.06, 0.05, 0.05);
+    DfsphSolver s(p, lo, Vec3(0.06, 0.05, 0.1));
+    std::vector<Vec3> fluid = fill_block(lo, hi, p.spacing_m);
+    for (std::size_t i = 0; i < fluid.size(); ++i)  // off the lattice, deterministically
+      fluid[i] += 1e-3 * Vec3(std::sin(1.0 * i), std::cos(2.0 * i), std::sin(3.0 * i));
+    const std::vector<Vec3> walls = container_walls(p, lo, Vec3(0.06, 0.05, 0.1));
+    s.set_fluid(fluid);
+    s.set_static_boundary(walls);
+    s.step(1e-4);  // rho_ is of the positions at the start of the step (the fluid vector)
+    EXPECT_EQ(s.last_stats().truncated_neighbours, 0) << "H = " << support << " d0";
+    const CubicSplineKernel w(s.support_m());
+    const std::vector<double> vol = akinci_volumes(walls, s.support_m(), p.spacing_m);
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
+      double d = 0.0;
+      for (const Vec3& q : fluid) d += s.particle_volume_m3() * w.W((fluid[i] - q).norm());
+      for (std::size_t b = 0; b < walls.size(); ++b) d += vol[b] * w.W((fluid[i] - walls[b]).norm());
+      ASSERT_NEAR(s.density_ratio(i), d, 1e-9) << "particle " << i << ", H = " << support << " d0";
+    }
   }
 }
 

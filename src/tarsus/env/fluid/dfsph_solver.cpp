@@ -129,6 +129,16 @@ std::vector<double> akinci_volumes(const std::vector<Vec3>& pts, double support_
 // ---------------------------------------------------------------------------------------
 // DfsphSolver: setup
 
+int DfsphSolver::fluid_neighbour_capacity(double s) {
+  const double f = std::max(1.0, s / 2.0);
+  return static_cast<int>(std::ceil(64.0 * f * f * f / 8.0)) * 8;
+}
+
+int DfsphSolver::boundary_neighbour_capacity(double s) {
+  const double f = std::max(1.0, s / 2.0);
+  return static_cast<int>(std::ceil(48.0 * f * f / 8.0)) * 8;
+}
+
 DfsphSolver::DfsphSolver(const FluidParams& params, const Vec3& domain_lo, const Vec3& domain_hi)
     : params_(params), kernel_(params.support_factor * params.spacing_m),
       // The safety net acts at the wall particles' plane (offset behind the fluid's extent).
@@ -142,6 +152,8 @@ DfsphSolver::DfsphSolver(const FluidParams& params, const Vec3& domain_lo, const
   nu_ = params_.viscosity_pa_s / params_.density_kg_per_m3 + params_.artificial_viscosity_m2_per_s;
   fluid_grid_.init(lo_, hi_, kernel_.h);
   boundary_grid_.init(lo_, hi_, kernel_.h);
+  max_fluid_ = fluid_neighbour_capacity(params_.support_factor);
+  max_boundary_ = boundary_neighbour_capacity(params_.support_factor);
 }
 
 void DfsphSolver::set_fluid(const std::vector<Vec3>& pos) {
@@ -163,10 +175,10 @@ void DfsphSolver::set_fluid(const std::vector<Vec3>& pos) {
   for (auto* v : {&sx_, &sy_, &sz__}) v->assign(n, 0.0);
   nf_count_.assign(n, 0);
   nb_count_.assign(n, 0);
-  nf_idx_.assign(n * kMaxFluidNeighbours, 0);
-  nb_idx_.assign(n * kMaxBoundaryNeighbours, 0);
-  for (auto* v : {&nf_gx_, &nf_gy_, &nf_gz_}) v->assign(n * kMaxFluidNeighbours, 0.0f);
-  for (auto* v : {&nb_gx_, &nb_gy_, &nb_gz_}) v->assign(n * kMaxBoundaryNeighbours, 0.0f);
+  nf_idx_.assign(n * max_fluid_, 0);
+  nb_idx_.assign(n * max_boundary_, 0);
+  for (auto* v : {&nf_gx_, &nf_gy_, &nf_gz_}) v->assign(n * max_fluid_, 0.0f);
+  for (auto* v : {&nb_gx_, &nb_gy_, &nb_gz_}) v->assign(n * max_boundary_, 0.0f);
   fluid_grid_.reserve(n);
 }
 
@@ -361,7 +373,7 @@ void DfsphSolver::find_neighbours() {
     int ci, cj, ck;
     fg.cell_coords(xi, yi, zi, ci, cj, ck);
     const int i_lo = std::max(0, ci - 1), i_hi = std::min(fg.nx() - 1, ci + 1);
-    const std::size_t fbase = i * kMaxFluidNeighbours, bbase = i * kMaxBoundaryNeighbours;
+    const std::size_t fbase = i * max_fluid_, bbase = i * max_boundary_;
     int nf = 0, nb = 0;
     bool over = false;
     // Density ρ_i/ρ0 and the sums of the DFSPH factor over the fluid neighbours.
@@ -376,7 +388,7 @@ void DfsphSolver::find_neighbours() {
           if (r2 >= h2) continue;
           const std::int32_t q = fs[sz(s)];
           if (sz(q) == i) continue;
-          if (nf == kMaxFluidNeighbours) {
+          if (nf == max_fluid_) {
             over = true;
             continue;
           }
@@ -402,7 +414,7 @@ void DfsphSolver::find_neighbours() {
           const double dx = xi - sbx_[sz(s)], dy = yi - sby_[sz(s)], dz = zi - sbz_[sz(s)];
           const double r2 = dx * dx + dy * dy + dz * dz;
           if (r2 >= h2) continue;
-          if (nb == kMaxBoundaryNeighbours) {
+          if (nb == max_boundary_) {
             over = true;
             continue;
           }
@@ -443,7 +455,7 @@ void DfsphSolver::divergence_advection() {
 #pragma omp parallel for schedule(static)
   for (std::int64_t a = 0; a < na; ++a) {
     const std::size_t i = sz(active_[sz(a)]);
-    const std::size_t fbase = i * kMaxFluidNeighbours, bbase = i * kMaxBoundaryNeighbours;
+    const std::size_t fbase = i * max_fluid_, bbase = i * max_boundary_;
     double s = 0.0;
     for (int k = 0; k < nf_count_[i]; ++k) {
       const std::size_t q = sz(nf_idx_[fbase + sz(k)]);
@@ -475,7 +487,7 @@ void DfsphSolver::apply_kappa(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::int64_t a = 0; a < na; ++a) {
     const std::size_t i = sz(active_[sz(a)]);
-    const std::size_t fbase = i * kMaxFluidNeighbours, bbase = i * kMaxBoundaryNeighbours;
+    const std::size_t fbase = i * max_fluid_, bbase = i * max_boundary_;
     const double ki = kappa_[i];
     double sx = 0, sy = 0, sz_ = 0;
     for (int k = 0; k < nf_count_[i]; ++k) {
@@ -557,7 +569,7 @@ void DfsphSolver::non_pressure_forces(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::int64_t a = 0; a < na; ++a) {
     const std::size_t i = sz(active_[sz(a)]);
-    const std::size_t fbase = i * kMaxFluidNeighbours, bbase = i * kMaxBoundaryNeighbours;
+    const std::size_t fbase = i * max_fluid_, bbase = i * max_boundary_;
     double ax = 0, ay = 0, az = -g;
     if (c_visc > 0.0) {
       for (int k = 0; k < nf_count_[i]; ++k) {

@@ -94,8 +94,10 @@ std::vector<double> akinci_volumes(const std::vector<Vec3>& points, double suppo
 
 class DfsphSolver {
  public:
-  static constexpr int kMaxFluidNeighbours = 64;
-  static constexpr int kMaxBoundaryNeighbours = 48;
+  // Neighbour list capacities: 64 fluid and 48 boundary neighbours at H = 2 d0 (~33 and
+  // ~10 at rest), scaled with the support's volume and area for wider kernels.
+  static int fluid_neighbour_capacity(double support_factor);
+  static int boundary_neighbour_capacity(double support_factor);
 
   // domain: the box the fluid may occupy (grid extent; escaped particles are put back).
   DfsphSolver(const FluidParams& params, const Vec3& domain_lo, const Vec3& domain_hi);
@@ -189,6 +191,7 @@ class DfsphSolver {
   double surface_z_ = 0.0;  // highest fluid particle of set_fluid (the resting surface)
   std::vector<double> sx_, sy_, sz__;  // (n) positions in the fluid grid's cell order
   // Neighbour lists (n × cap) with cached ∇W (float).
+  int max_fluid_ = 64, max_boundary_ = 48;  // list capacities (per particle)
   std::vector<std::int32_t> nf_count_, nb_count_;
   std::vector<std::int32_t> nf_idx_, nb_idx_;
   std::vector<float> nf_gx_, nf_gy_, nf_gz_, nb_gx_, nb_gy_, nb_gz_;
