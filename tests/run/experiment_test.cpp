@@ -72,6 +72,24 @@ TEST(Experiment, ReportsEveryGenerationOfEveryRunOnceInOrderAndOneAtATime) {
   }
 }
 
+TEST(Experiment, EachEnvironmentRunsItsOwnNumberOfGenerations) {
+  RunConfig c = small_config();
+  c.env_generations = {{"curve-b", 1}};  // curve-a keeps ga.generations = 3
+  const RunDirectory dir = fresh_dir("per_env_generations", c);
+  std::map<std::string, std::vector<int>> seen;
+  const RunGenerationFn on_generation = [&](const RunKey& k, const GenerationReport& r, int total) {
+    EXPECT_EQ(total, k.env == "curve-b" ? 1 : 3) << k.env;
+    seen[k.env + "/" + std::to_string(k.repeat)].push_back(r.stats.generation);
+  };
+  const auto runs = run_experiment(c, dir, curve_executor(2), {}, on_generation);
+  for (const auto& s : runs) EXPECT_EQ(s.generations, s.key.env == "curve-b" ? 1 : 3) << s.key.env;
+  EXPECT_EQ(seen["curve-a/1"], (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(seen["curve-b/1"], (std::vector<int>{0, 1}));
+  // The store records each run's own target (compare's "unfinished" reads it).
+  ExperimentStore store(dir.store_path().string());
+  EXPECT_EQ(store.run_status({"curve-b", 0}), std::optional<std::string>("done"));
+}
+
 TEST(Experiment, ResultsDoNotDependOnHowManyRunsGoAtOnce) {
   const RunConfig c = small_config();
   const auto one = run_experiment(c, fresh_dir("one", c), curve_executor(1));

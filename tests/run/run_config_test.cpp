@@ -45,6 +45,31 @@ TEST(RunConfig, RoundTrip) {
   EXPECT_EQ(config_to_toml(back), text);
 }
 
+TEST(RunConfig, GenerationsPerEnvironment) {
+  const RunConfig c = config_from_toml(
+      "[ga]\ngenerations = 15\n[experiment]\nenvironments = [\"soil\", \"gravel\"]\n"
+      "generations = { soil = 100 }\n",
+      "f.toml");
+  EXPECT_EQ(c.generations_for("soil"), 100);
+  EXPECT_EQ(c.generations_for("gravel"), 15);
+  const std::string text = config_to_toml(c);
+  EXPECT_NE(text.find("generations = { soil = 100 }"), std::string::npos) << text;
+  EXPECT_EQ(config_to_toml(config_from_toml(text, "saved")), text);
+  // Without the key nothing is written, so run directories made before it still resume.
+  EXPECT_EQ(config_to_toml(RunConfig{}).find("{"), std::string::npos);
+  EXPECT_NE(field_of("[experiment]\nenvironments = [\"soil\"]\ngenerations = { fluid = 5 }\n")
+                .find("experiment.generations.fluid | \"fluid\" is not one of experiment.environments (soil)"),
+            std::string::npos);
+  EXPECT_NE(field_of("[experiment]\ngenerations = { soil = -2 }\n")
+                .find("experiment.generations.soil | value -2 out of range [0, 1000000]"),
+            std::string::npos);
+  EXPECT_NE(field_of("[experiment]\ngenerations = { soil = \"many\" }\n")
+                .find("experiment.generations.soil | expected an integer, got a string"),
+            std::string::npos);
+  EXPECT_NE(field_of("[experiment]\ngenerations = 100\n").find("experiment.generations | expected a table"),
+            std::string::npos);
+}
+
 TEST(RunConfig, ErrorsNameFieldValueAndRange) {
   EXPECT_EQ(field_of("[ga]\npopulaton = 3\n").substr(0, 14), "ga.populaton |");
   EXPECT_NE(field_of("[ga]\npopulation = \"20\"\n").find("expected an integer, got a string"),

@@ -70,6 +70,7 @@ std::vector<ExperimentRunSummary> run_experiment(const RunConfig& config, const 
           spec.key = s.key;
           spec.seed = s.seed;
           spec.ga = config.ga;
+          spec.ga.generations = config.generations_for(s.key.env);
           if (config.legs != "none") {
             spec.legs_dir = dir.legs_path();
             spec.legs_prefix = s.key.env + "_r" + std::to_string(s.key.repeat) + "_";

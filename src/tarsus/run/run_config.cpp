@@ -1,6 +1,7 @@
 #include "tarsus/run/run_config.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <sstream>
 #include <toml++/toml.h>
 
@@ -188,9 +189,25 @@ RunConfig config_from_toml(const std::string& text, const std::string& source) {
   out.get("dir", c.out_dir);
   out.get("legs", c.legs);
   out.get("legs_format", c.legs_format);
-  Section ex(root["experiment"].as_table(), "experiment", source, {"repeats", "environments"});
+  Section ex(root["experiment"].as_table(), "experiment", source,
+             {"repeats", "environments", "generations"});
   ex.get("repeats", c.repeats);
   ex.get("environments", c.environments);
+  if (const toml::node* n = root["experiment"]["generations"].node()) {
+    const toml::table* t = n->as_table();
+    if (!t)
+      throw InputError(source, "experiment.generations",
+                       "expected a table of environment = generations (e.g. { soil = 100 }), got " +
+                           type_name(*n));
+    for (const auto& [k, v] : *t) {
+      const std::string key(k.str());
+      if (!v.is_integer())
+        throw InputError(source, "experiment.generations." + key, "expected an integer, got " + type_name(v));
+      const auto g = *v.value<std::int64_t>();
+      check_int(source, "experiment.generations." + key, g, 0, 1000000);
+      c.env_generations[key] = static_cast<int>(g);
+    }
+  }
   if (!passthrough.empty()) {
     std::ostringstream os;
     os << passthrough << "\n";
@@ -228,6 +245,20 @@ void validate(const RunConfig& c, const std::string& source) {
   check_int(source, "experiment.repeats", c.repeats, 1, 10000);
   if (c.environments.empty())
     throw InputError(source, "experiment.environments", "must list at least one environment");
+  for (const auto& [env, g] : c.env_generations) {
+    if (std::find(c.environments.begin(), c.environments.end(), env) == c.environments.end()) {
+      std::string list;
+      for (const auto& e : c.environments) list += (list.empty() ? "" : ", ") + e;
+      throw InputError(source, "experiment.generations." + env,
+                       "\"" + env + "\" is not one of experiment.environments (" + list + ")");
+    }
+    check_int(source, "experiment.generations." + env, g, 0, 1000000);
+  }
+}
+
+int RunConfig::generations_for(const std::string& e) const {
+  const auto it = env_generations.find(e);
+  return it == env_generations.end() ? ga.generations : it->second;
 }
 
 std::string config_to_toml(const RunConfig& c) {
@@ -258,6 +289,18 @@ std::string config_to_toml(const RunConfig& c) {
   for (std::size_t i = 0; i < c.environments.size(); ++i)
     o << (i ? ", " : "") << quote(c.environments[i]);
   o << "]\n";
+  if (!c.env_generations.empty()) {  // written only when used: older run directories resume
+    o << "generations = { ";
+    bool first = true;
+    for (const auto& [env, n] : c.env_generations) {
+      const bool bare = !env.empty() && std::all_of(env.begin(), env.end(), [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+      });
+      o << (first ? "" : ", ") << (bare ? env : quote(env)) << " = " << n;
+      first = false;
+    }
+    o << " }\n";
+  }
   if (!c.passthrough_toml.empty()) o << "\n" << c.passthrough_toml;
   return o.str();
 }

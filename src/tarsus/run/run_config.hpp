@@ -7,6 +7,7 @@
 // Unknown sections or keys, wrong types and out-of-range values throw
 // InputError(file, "section.key", "value ... allowed ...").
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,10 @@ struct RunConfig {
   // [experiment] (tarsus experiment)
   int repeats = 10;
   std::vector<std::string> environments = {"soil", "gravel", "fluid"};
+  // generations = { soil = 100 }: environments that run another number of generations
+  // than [ga] generations (their costs differ 50–1000×); the others use ga.generations.
+  std::map<std::string, int> env_generations;
+  int generations_for(const std::string& env) const;
   // [robot], [gait], [env], [fea] as TOML text.
   std::string passthrough_toml;
 };
