@@ -15,7 +15,11 @@ namespace fs = std::filesystem;
 using namespace tarsus::analysis;
 
 struct Fixture : ::testing::Test {
-  fs::path dir = fs::temp_directory_path() / "tarsus_analysis_cross";
+  // One directory per test: ctest runs the fixture's tests in parallel processes, and with
+  // one shared directory one test's SetUp rewrote the store another was reading (a flake).
+  fs::path dir = fs::temp_directory_path() /
+                 (std::string("tarsus_analysis_cross_") +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
   int calls = 0;
   ObjectiveLookup lookup = [this](const std::string& env, const std::string&, const std::string&) {
     return tarsus::run::ObjectiveFactory([this, env] { return std::make_unique<toy::ToyObjective>(env, &calls); });
