@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
+#include <stdexcept>
 
 #include "store_dump.hpp"
 #include "tarsus/run/shape_target_objective.hpp"
@@ -74,6 +76,53 @@ TEST(Runner, ResumeAfterStopEqualsUninterrupted) {
   EXPECT_EQ(r.first_generation_run, 5);
   EXPECT_EQ(r.generations.size(), 11u);
   EXPECT_EQ(testing::dump_results(store), full);
+}
+
+// Evaluates one request at a time and dies (an exception out of the run, like a kill)
+// after `budget` evaluations, reporting each finished one as the thread pool does.
+class DyingEvaluator : public BatchEvaluator {
+ public:
+  DyingEvaluator(const ObjectiveFactory& f, int budget) : inner_(f, 1), budget_(budget) {}
+  int threads() const override { return 1; }
+  std::vector<EvaluationRecord> evaluate(const std::vector<EvalRequest>& batch,
+                                         const RecordDoneFn& on_done = {}) override {
+    std::vector<EvaluationRecord> out;
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      if (budget_-- == 0) throw std::runtime_error("killed");
+      out.push_back(inner_.evaluate({batch[i]}).front());
+      if (on_done) on_done(i, out.back());
+    }
+    return out;
+  }
+
+ private:
+  Evaluator inner_;
+  int budget_;
+};
+
+TEST(Runner, AKillInsideAGenerationLosesNoFinishedEvaluation) {
+  std::atomic<int> full_calls{0};
+  const ObjectiveFactory counted_full = [&] { return std::make_unique<testing::CurveObjective>(&full_calls); };
+  const std::string full = run_to_dump("kill_full", 1, spec(6), counted_full);
+  const std::string path = temp_db("kill");
+  const int before_kill = 47;  // generation 0 (20) and 1, then part of generation 2
+  {
+    ExperimentStore store(path);
+    DyingEvaluator dying(curve(), before_kill);
+    EXPECT_THROW(run_evolution(spec(6), store, dying), std::runtime_error);
+    ASSERT_LT(store.last_generation({"curve", 0}).value_or(-1), 6);
+  }
+  std::atomic<int> calls{0};
+  ExperimentStore store(path);
+  Evaluator ev([&] { return std::make_unique<testing::CurveObjective>(&calls); }, 2);
+  run_evolution(spec(6), store, ev);
+  // Nothing evaluated before the kill is evaluated again, and the stored run (records,
+  // cache flags, per-generation counts) is the uninterrupted one.
+  EXPECT_EQ(calls.load(), full_calls.load() - before_kill);
+  EXPECT_EQ(testing::dump_results(store), full);
+  Statement s = store.db().prepare("SELECT COUNT(*) FROM pending");
+  ASSERT_TRUE(s.step());
+  EXPECT_EQ(s.column_int(0), 0);  // cleared as each generation is stored
 }
 
 TEST(Runner, ImprovesAndKeepsBestMonotone) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <exception>
+#include <utility>
 
 #include "tarsus/genome/genome_json.hpp"
 
@@ -61,6 +62,14 @@ void Evaluator::worker(std::size_t w) {
       const std::size_t i = next_.fetch_add(1);
       if (i >= batch.size()) break;
       (*out_)[i] = evaluate_one(*objectives_[w], batch[i]);
+      if (*on_done_) {
+        std::lock_guard<std::mutex> lock(done_mutex_);
+        try {
+          if (!done_error_) (*on_done_)(i, (*out_)[i]);
+        } catch (...) {
+          done_error_ = std::current_exception();
+        }
+      }
     }
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -69,16 +78,22 @@ void Evaluator::worker(std::size_t w) {
   }
 }
 
-std::vector<EvaluationRecord> Evaluator::evaluate(const std::vector<EvalRequest>& batch) {
+std::vector<EvaluationRecord> Evaluator::evaluate(const std::vector<EvalRequest>& batch,
+                                                  const RecordDoneFn& on_done) {
   std::vector<EvaluationRecord> out(batch.size());
   if (batch.empty()) return out;
   if (workers_.empty()) {
-    for (std::size_t i = 0; i < batch.size(); ++i) out[i] = evaluate_one(*objectives_[0], batch[i]);
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      out[i] = evaluate_one(*objectives_[0], batch[i]);
+      if (on_done) on_done(i, out[i]);
+    }
     return out;
   }
   std::unique_lock<std::mutex> lock(mutex_);
   batch_ = &batch;
   out_ = &out;
+  on_done_ = &on_done;
+  done_error_ = nullptr;
   next_.store(0);
   active_ = workers_.size();
   ++epoch_;
@@ -86,6 +101,8 @@ std::vector<EvaluationRecord> Evaluator::evaluate(const std::vector<EvalRequest>
   done_cv_.wait(lock, [&] { return active_ == 0; });
   batch_ = nullptr;
   out_ = nullptr;
+  on_done_ = nullptr;
+  if (done_error_) std::rethrow_exception(std::exchange(done_error_, nullptr));
   return out;
 }
 
@@ -96,7 +113,8 @@ const EvaluationRecord* EvalCache::find(const std::string& key) const {
 
 CachedBatchResult evaluate_cached(BatchEvaluator& evaluator, EvalCache& cache,
                                   const std::vector<const Genome*>& genomes,
-                                  const std::vector<EvalContext>& contexts) {
+                                  const std::vector<EvalContext>& contexts,
+                                  const EvaluatedFn& on_evaluated, const EvalCache* resumed) {
   const std::size_t n = genomes.size();
   CachedBatchResult res;
   res.records.resize(n);
@@ -113,6 +131,13 @@ CachedBatchResult evaluate_cached(BatchEvaluator& evaluator, EvalCache& cache,
       res.from_cache[i] = true;
       continue;
     }
+    if (const EvaluationRecord* done = resumed ? resumed->find(keys[i]) : nullptr) {
+      // Evaluated for this batch before a kill: counts as evaluated, as it did then.
+      res.records[i] = *done;
+      cache.insert(keys[i], *done);
+      ++res.evaluated;
+      continue;
+    }
     const auto [it, fresh] = first_in_batch.emplace(keys[i], i);
     if (!fresh) {
       copy_from[i] = it->second;
@@ -121,7 +146,10 @@ CachedBatchResult evaluate_cached(BatchEvaluator& evaluator, EvalCache& cache,
     todo.push_back({genomes[i], contexts[i]});
     todo_index.push_back(i);
   }
-  const std::vector<EvaluationRecord> computed = evaluator.evaluate(todo);
+  RecordDoneFn on_done;
+  if (on_evaluated)
+    on_done = [&](std::size_t t, const EvaluationRecord& r) { on_evaluated(keys[todo_index[t]], r); };
+  const std::vector<EvaluationRecord> computed = evaluator.evaluate(todo, on_done);
   for (std::size_t t = 0; t < todo.size(); ++t) {
     res.records[todo_index[t]] = computed[t];
     cache.insert(keys[todo_index[t]], computed[t]);
@@ -131,8 +159,8 @@ CachedBatchResult evaluate_cached(BatchEvaluator& evaluator, EvalCache& cache,
       res.records[i] = res.records[copy_from[i]];
       res.from_cache[i] = true;
     }
-  res.evaluated = static_cast<int>(todo.size());
-  res.cache_hits = static_cast<int>(n - todo.size());
+  res.evaluated += static_cast<int>(todo.size());
+  res.cache_hits = static_cast<int>(n) - res.evaluated;
   return res;
 }
 

@@ -11,6 +11,8 @@
 // fitness becomes a rejection of kind "non_finite".
 #include <atomic>
 #include <condition_variable>
+#include <exception>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -27,14 +29,21 @@ struct EvalRequest {
   EvalContext context;
 };
 
+// Called once for each record of a batch as soon as it is computed (index into the batch),
+// one call at a time, from whichever thread computed it: the runner stores each finished
+// evaluation at once, so a killed run loses none of them.
+using RecordDoneFn = std::function<void(std::size_t index, const EvaluationRecord& record)>;
+
 // What the runner calls to score a batch: records[i] for batch[i], whatever the schedule.
 // Implemented by the thread pool below and by MpiEvaluator (run/mpi_evaluator.hpp, built
-// with TARSUS_WITH_MPI), which sends the batch to MPI worker ranks.
+// with TARSUS_WITH_MPI), which sends the batch to MPI worker ranks (and reports the
+// records when the whole batch is back).
 class BatchEvaluator {
  public:
   virtual ~BatchEvaluator() = default;
   virtual int threads() const = 0;  // evaluations that can run at once
-  virtual std::vector<EvaluationRecord> evaluate(const std::vector<EvalRequest>& batch) = 0;
+  virtual std::vector<EvaluationRecord> evaluate(const std::vector<EvalRequest>& batch,
+                                                 const RecordDoneFn& on_done = {}) = 0;
 };
 
 class Evaluator : public BatchEvaluator {
@@ -47,7 +56,8 @@ class Evaluator : public BatchEvaluator {
   Evaluator& operator=(const Evaluator&) = delete;
 
   int threads() const override { return static_cast<int>(objectives_.size()); }
-  std::vector<EvaluationRecord> evaluate(const std::vector<EvalRequest>& batch) override;
+  std::vector<EvaluationRecord> evaluate(const std::vector<EvalRequest>& batch,
+                                         const RecordDoneFn& on_done = {}) override;
 
   // Exposed for tests: one guarded evaluation.
   static EvaluationRecord evaluate_one(const Objective& objective, const EvalRequest& request);
@@ -61,6 +71,9 @@ class Evaluator : public BatchEvaluator {
   std::condition_variable start_cv_, done_cv_;
   const std::vector<EvalRequest>* batch_ = nullptr;
   std::vector<EvaluationRecord>* out_ = nullptr;
+  const RecordDoneFn* on_done_ = nullptr;
+  std::mutex done_mutex_;           // serialises on_done calls
+  std::exception_ptr done_error_;   // the first exception thrown by on_done (rethrown)
   std::atomic<std::size_t> next_{0};
   std::size_t active_ = 0;
   std::uint64_t epoch_ = 0;
@@ -88,9 +101,17 @@ struct CachedBatchResult {
   int cache_hits = 0;
 };
 
-// Evaluates genomes[i] with contexts[i], consulting and filling the cache.
+// Called for each genome evaluated (its cache key, its record) as soon as it is computed.
+using EvaluatedFn = std::function<void(const std::string& key, const EvaluationRecord& record)>;
+
+// Evaluates genomes[i] with contexts[i], consulting and filling the cache. `resumed` holds
+// the records this batch computed before a kill (the store's pending evaluations): they
+// are taken as computed (evaluated, not cache hits), so the resumed generation is stored
+// exactly as the uninterrupted one.
 CachedBatchResult evaluate_cached(BatchEvaluator& evaluator, EvalCache& cache,
                                   const std::vector<const Genome*>& genomes,
-                                  const std::vector<EvalContext>& contexts);
+                                  const std::vector<EvalContext>& contexts,
+                                  const EvaluatedFn& on_evaluated = {},
+                                  const EvalCache* resumed = nullptr);
 
 }  // namespace tarsus::run

@@ -436,8 +436,12 @@ class MpiEvaluator : public BatchEvaluator {
  public:
   MpiEvaluator(MpiPool::Impl& pool, std::size_t env) : pool_(pool), env_(env) {}
   int threads() const override { return pool_.total_slots; }
-  std::vector<EvaluationRecord> evaluate(const std::vector<EvalRequest>& batch) override {
-    return pool_.evaluate(env_, batch);
+  std::vector<EvaluationRecord> evaluate(const std::vector<EvalRequest>& batch,
+                                         const RecordDoneFn& on_done = {}) override {
+    std::vector<EvaluationRecord> out = pool_.evaluate(env_, batch);
+    if (on_done)  // the records come back as a batch; reported once it is complete
+      for (std::size_t i = 0; i < out.size(); ++i) on_done(i, out[i]);
+    return out;
   }
 
  private:

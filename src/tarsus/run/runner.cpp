@@ -13,15 +13,24 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Each evaluation is stored as it finishes (the store's pending table) and the ones a killed
+// run had finished for this generation are taken back, so a kill loses no evaluation.
 void evaluate_batch(std::vector<evo::Individual>& batch, const RunSpec& spec, BatchEvaluator& ev,
-                    EvalCache& cache, GenerationReport& rep, std::vector<bool>& from_cache) {
+                    EvalCache& cache, ExperimentStore& store, int generation, GenerationReport& rep,
+                    std::vector<bool>& from_cache) {
   std::vector<const Genome*> genomes;
   std::vector<EvalContext> ctx;
   for (const auto& ind : batch) {
     genomes.push_back(&ind.genome);
     ctx.push_back({spec.seed, spec.key.repeat, ind.generation, ind.index});
   }
-  CachedBatchResult r = evaluate_cached(ev, cache, genomes, ctx);
+  EvalCache resumed;
+  for (auto& [genome_json, record] : store.load_pending(spec.key, generation))
+    resumed.insert(genome_json, record);
+  const EvaluatedFn keep = [&](const std::string& key, const EvaluationRecord& r) {
+    store.write_pending(spec.key, generation, key, r);
+  };
+  CachedBatchResult r = evaluate_cached(ev, cache, genomes, ctx, keep, &resumed);
   for (std::size_t i = 0; i < batch.size(); ++i) batch[i].record = std::move(r.records[i]);
   from_cache = std::move(r.from_cache);
   rep.evaluations = r.evaluated;
@@ -61,7 +70,7 @@ RunResult run_evolution(const RunSpec& spec, ExperimentStore& store, BatchEvalua
     GenerationReport rep;
     std::vector<evo::Individual> initial = evo::initial_population(ga, spec.seed);
     std::vector<bool> from_cache;
-    evaluate_batch(initial, spec, evaluator, cache, rep, from_cache);
+    evaluate_batch(initial, spec, evaluator, cache, store, 0, rep, from_cache);
     pop = evo::select_survivors(initial, {}, ga.population);
     rep.stats = evo::compute_stats(pop, 0);
     rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -77,7 +86,7 @@ RunResult run_evolution(const RunSpec& spec, ExperimentStore& store, BatchEvalua
     GenerationReport rep;
     std::vector<evo::Individual> kids = evo::make_children(pop, ga, spec.seed, g);
     std::vector<bool> from_cache;
-    evaluate_batch(kids, spec, evaluator, cache, rep, from_cache);
+    evaluate_batch(kids, spec, evaluator, cache, store, g, rep, from_cache);
     pop = evo::select_survivors(pop, kids, ga.population);
     rep.stats = evo::compute_stats(pop, g);
     rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();

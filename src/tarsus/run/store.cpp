@@ -36,6 +36,10 @@ CREATE TABLE IF NOT EXISTS generations(
   best_voxels INTEGER, mean_voxels REAL, evaluations INTEGER NOT NULL, cache_hits INTEGER NOT NULL,
   wall_s REAL,
   PRIMARY KEY(env, repeat, generation));
+CREATE TABLE IF NOT EXISTS pending(
+  env TEXT NOT NULL, repeat INTEGER NOT NULL, generation INTEGER NOT NULL,
+  genome TEXT NOT NULL, record TEXT NOT NULL,
+  PRIMARY KEY(env, repeat, generation, genome));
 )sql";
 
 const char* kIndividualColumns =
@@ -170,7 +174,27 @@ void ExperimentStore::write_generation(const RunKey& run, int generation,
   gen.bind(11, st.best_voxels).bind(12, st.mean_voxels)
       .bind(13, static_cast<int>(evaluated.size()) - hits).bind(14, hits).bind(15, wall_s);
   gen.run();
+  Statement done = db_.prepare("DELETE FROM pending WHERE env = ? AND repeat = ? AND generation <= ?");
+  done.bind(1, run.env).bind(2, run.repeat).bind(3, generation).run();
   tx.commit();
+}
+
+void ExperimentStore::write_pending(const RunKey& run, int generation, const std::string& genome_json,
+                                    const EvaluationRecord& record) {
+  Statement s = db_.prepare(
+      "INSERT OR REPLACE INTO pending(env, repeat, generation, genome, record) VALUES(?,?,?,?,?)");
+  s.bind(1, run.env).bind(2, run.repeat).bind(3, generation).bind(4, genome_json)
+      .bind(5, record_to_json(record)).run();
+}
+
+std::vector<std::pair<std::string, EvaluationRecord>> ExperimentStore::load_pending(const RunKey& run,
+                                                                                    int generation) {
+  Statement s = db_.prepare(
+      "SELECT genome, record FROM pending WHERE env = ? AND repeat = ? AND generation = ? ORDER BY genome");
+  s.bind(1, run.env).bind(2, run.repeat).bind(3, generation);
+  std::vector<std::pair<std::string, EvaluationRecord>> out;
+  while (s.step()) out.emplace_back(s.column_text(0), record_from_json(s.column_text(1)));
+  return out;
 }
 
 std::optional<int> ExperimentStore::last_generation(const RunKey& run) {
