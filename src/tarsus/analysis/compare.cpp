@@ -98,6 +98,18 @@ Comparison compare(const ExperimentData& data, const ObjectiveLookup& lookup, in
   return c;
 }
 
+std::string unfinished_note(const FitnessCurves& c) {
+  if (c.unfinished.empty()) return {};
+  std::ostringstream s;
+  s << c.env << ": " << c.unfinished.size() << " unfinished, their last stored generation taken as final:";
+  for (std::size_t k = 0; k < c.unfinished.size(); ++k) {
+    const auto& u = c.unfinished[k];
+    s << (k ? ", " : " ") << u.label << " at " << u.generation;
+    if (u.of >= 0) s << "/" << u.of;
+  }
+  return s.str();
+}
+
 nlohmann::json to_json(const FitnessCurves& c) {
   auto series = [](const std::vector<MeanSe>& v) {
     nlohmann::json m = nlohmann::json::array(), s = nlohmann::json::array(), n = nlohmann::json::array();
@@ -159,16 +171,8 @@ std::string to_text(const Comparison& c) {
                   format_mean_se(x.final_worst.mean, x.final_worst.se).c_str(), x.convergence_generation);
     s << buf;
   }
-  for (const auto& x : c.curves) {
-    if (x.unfinished.empty()) continue;
-    s << "  (" << x.env << ": " << x.unfinished.size() << " unfinished, their last stored generation taken as final:";
-    for (std::size_t k = 0; k < x.unfinished.size(); ++k) {
-      const auto& u = x.unfinished[k];
-      s << (k ? ", " : " ") << u.label << " at " << u.generation;
-      if (u.of >= 0) s << "/" << u.of;
-    }
-    s << ")\n";
-  }
+  for (const auto& x : c.curves)
+    if (const std::string note = unfinished_note(x); !note.empty()) s << "  (" << note << ")\n";
   if (!c.tests.empty()) {
     s << "Mann-Whitney U between environments (final fitness, two-sided; * p < 0.05)\n";
     for (const auto& t : c.tests) {

@@ -39,6 +39,9 @@ struct FitnessCurves {
 };
 
 std::vector<FitnessCurves> fitness_curves(const ExperimentData& data, double tolerance_fraction = 0.01);
+// "soil: 2 unfinished, their last stored generation taken as final: soil r0 at 3/15, …";
+// empty when every repeat of the environment is finished (compare's text, the report).
+std::string unfinished_note(const FitnessCurves& c);
 
 struct EnvironmentTest {
   std::string metric;  // "best", "mean", "worst" (final generation)

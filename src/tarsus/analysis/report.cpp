@@ -102,17 +102,8 @@ std::string fitness_table_html(const Comparison& c) {
   }
   s << "</tbody></table>";
   // Read mid-experiment the "final" columns mix generations; say which repeats they are.
-  for (const auto& x : c.curves) {
-    if (x.unfinished.empty()) continue;
-    s << "<p class=\"note\">" << esc(x.env) << ": " << x.unfinished.size()
-      << " unfinished, their last stored generation taken as final:";
-    for (std::size_t k = 0; k < x.unfinished.size(); ++k) {
-      const auto& u = x.unfinished[k];
-      s << (k ? ", " : " ") << esc(u.label) << " at " << u.generation;
-      if (u.of >= 0) s << "/" << u.of;
-    }
-    s << "</p>";
-  }
+  for (const auto& x : c.curves)
+    if (const std::string note = unfinished_note(x); !note.empty()) s << "<p class=\"note\">" << esc(note) << "</p>";
   s << baseline_table_html(c.baselines);  // baseline_comparison.hpp; empty without --baseline
   if (!c.tests.empty()) {
     s << "<h3>Mann–Whitney U between environments (final fitness, two-sided)</h3>"
