@@ -1,7 +1,8 @@
 // The MPI evaluator under a real mpirun (3 ranks, oversubscribed: rank 0 runs the GA, two
 // workers evaluate; evolve also on 2 ranks): `tarsus evolve --mpi` and `tarsus experiment
-// --mpi` store exactly what the threaded runs store, and a SIGKILLed mpirun job resumed
-// with --resume ends with the results of an uninterrupted run. Skipped without MPI.
+// --mpi` store exactly what the threaded runs store, each record reaches the run as it
+// arrives, and a SIGKILLed mpirun job resumed with --resume ends with the results of an
+// uninterrupted run. Skipped without MPI.
 #include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -28,9 +29,11 @@ namespace fs = std::filesystem;
 #if TARSUS_HAVE_MPI && defined(TARSUS_MPIEXEC)
 constexpr bool kHaveMpi = true;
 const char* const kMpiexec = TARSUS_MPIEXEC;
+const char* const kProbe = TARSUS_MPI_PROBE;
 #else
 constexpr bool kHaveMpi = false;
 const char* const kMpiexec = "";
+const char* const kProbe = "";
 #endif
 
 // argv[0] is the program; stdout and stderr go to `log`.
@@ -168,6 +171,18 @@ TEST_F(Mpi, ExperimentOnThreeRanksEqualsThreaded) {
   const std::string a = dump(base / "threaded"), b = dump(base / "mpi");
   EXPECT_NE(a.find("shape-target|2|"), std::string::npos);  // all three repeats stored
   EXPECT_EQ(a, b);
+}
+
+// Rank 0 hands each record to the run as it arrives, not when the whole batch is back, so
+// the runner stores it at once and a killed job loses only the evaluations in flight.
+// The probe's second evaluation waits for the first one's report (mpi_report_probe.cpp).
+TEST_F(Mpi, EachRecordIsReportedAsItArrives) {
+  const fs::path base = fresh_dir("report");
+  const std::vector<std::string> cmd = {kMpiexec, "--allow-run-as-root", "--oversubscribe", "-np", "2",
+                                        kProbe, (base / "flag").string()};
+  const int code = run_logged(cmd, base / "probe.log");
+  EXPECT_EQ(code, 0) << read_file(base / "probe.log");
+  EXPECT_NE(read_file(base / "probe.log").find("reported: 0 1"), std::string::npos) << read_file(base / "probe.log");
 }
 
 TEST_F(Mpi, KilledJobResumesToTheUninterruptedResult) {

@@ -36,8 +36,8 @@ using RecordDoneFn = std::function<void(std::size_t index, const EvaluationRecor
 
 // What the runner calls to score a batch: records[i] for batch[i], whatever the schedule.
 // Implemented by the thread pool below and by MpiEvaluator (run/mpi_evaluator.hpp, built
-// with TARSUS_WITH_MPI), which sends the batch to MPI worker ranks (and reports the
-// records when the whole batch is back).
+// with TARSUS_WITH_MPI), which sends the batch to MPI worker ranks and reports each
+// record on the calling thread as it comes back.
 class BatchEvaluator {
  public:
   virtual ~BatchEvaluator() = default;

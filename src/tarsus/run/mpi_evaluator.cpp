@@ -275,7 +275,7 @@ void MpiSession::release_workers() {
 
 // --- worker ------------------------------------------------------------------------
 
-void mpi_worker_main(MpiSession& session, int threads) {
+void mpi_worker_main(MpiSession& session, int threads, const ObjectiveRegistry& objectives) {
   threads = resolve_threads(threads);
   Outbox out;
   Message setup = wait_for_message(0);
@@ -289,8 +289,7 @@ void mpi_worker_main(MpiSession& session, int threads) {
     const std::string source = j.at("source").get<std::string>();
     limits = config_from_toml(toml, source).ga.limits;
     for (const auto& env : j.at("environments"))
-      factories.push_back(builtin_objectives()
-                              .get(env.get<std::string>(), source, "experiment.environments")
+      factories.push_back(objectives.get(env.get<std::string>(), source, "experiment.environments")
                               .make(toml, source));
   } catch (const std::exception& e) {
     out.send(0, kError, "rank " + std::to_string(session.rank()) + ": " + e.what());
@@ -331,7 +330,7 @@ void mpi_worker_main(MpiSession& session, int threads) {
 struct MpiPool::Impl {
   struct Batch {
     std::vector<EvaluationRecord> out;
-    std::size_t remaining = 0;
+    std::deque<std::size_t> arrived;  // indices whose record is in `out`, not yet reported
   };
   struct Task {
     std::uint64_t id = 0;
@@ -356,10 +355,12 @@ struct MpiPool::Impl {
   std::uint64_t next_id = 0;
   std::exception_ptr failure;
 
-  std::vector<EvaluationRecord> evaluate(std::size_t env, const std::vector<EvalRequest>& batch) {
+  // Queues the batch and waits on the calling thread, reporting each record through
+  // on_done (without the lock: it writes the store) as soon as pump() has received it.
+  std::vector<EvaluationRecord> evaluate(std::size_t env, const std::vector<EvalRequest>& batch,
+                                         const RecordDoneFn& on_done) {
     Batch b;
     b.out.resize(batch.size());
-    b.remaining = batch.size();
     if (batch.empty()) return b.out;
     std::uint64_t first = 0;
     {
@@ -374,8 +375,26 @@ struct MpiPool::Impl {
     std::unique_lock<std::mutex> lock(m);
     if (failure) std::rethrow_exception(failure);
     for (auto& t : tasks) queue.push_back(std::move(t));
-    cv.wait(lock, [&] { return b.remaining == 0 || failure; });
-    if (b.remaining != 0) std::rethrow_exception(failure);
+    try {
+      for (std::size_t reported = 0; reported < batch.size(); ++reported) {
+        cv.wait(lock, [&] { return !b.arrived.empty() || failure; });
+        if (b.arrived.empty()) std::rethrow_exception(failure);
+        const std::size_t i = b.arrived.front();
+        b.arrived.pop_front();
+        if (on_done) {
+          lock.unlock();
+          on_done(i, b.out[i]);
+          lock.lock();
+        }
+      }
+    } catch (...) {
+      // on_done threw or the pool failed: nothing may point at `b` once it is gone. A
+      // result that still arrives frees its slot and is dropped.
+      if (!lock.owns_lock()) lock.lock();
+      std::erase_if(queue, [&](const Task& t) { return t.batch == &b; });
+      std::erase_if(in_flight, [&](const auto& kv) { return kv.second.first == &b; });
+      throw;
+    }
     return std::move(b.out);
   }
 
@@ -397,7 +416,8 @@ struct MpiPool::Impl {
       auto [batch, index] = it->second;
       in_flight.erase(it);
       batch->out[index] = std::move(r.record);
-      if (--batch->remaining == 0) cv.notify_all();
+      batch->arrived.push_back(index);
+      cv.notify_all();
     }
     {
       std::lock_guard<std::mutex> lock(m);
@@ -438,10 +458,7 @@ class MpiEvaluator : public BatchEvaluator {
   int threads() const override { return pool_.total_slots; }
   std::vector<EvaluationRecord> evaluate(const std::vector<EvalRequest>& batch,
                                          const RecordDoneFn& on_done = {}) override {
-    std::vector<EvaluationRecord> out = pool_.evaluate(env_, batch);
-    if (on_done)  // the records come back as a batch; reported once it is complete
-      for (std::size_t i = 0; i < out.size(); ++i) on_done(i, out[i]);
-    return out;
+    return pool_.evaluate(env_, batch, on_done);  // each record reported as it arrives
   }
 
  private:

@@ -14,8 +14,10 @@
 //
 // Every MPI call is made on the thread that initialised MPI (MPI_THREAD_FUNNELED): rank
 // 0's GA or experiment runs on other threads, which block in evaluate() while serve()
-// moves messages. Waiting ranks poll (MPI_Iprobe + a short sleep) rather than block,
-// because a blocking OpenMPI receive spins a core that the evaluations need.
+// moves messages; each record is handed to the waiting thread (and so to the runner,
+// which stores it) as soon as it arrives, so a killed job loses only those in flight.
+// Waiting ranks poll (MPI_Iprobe + a short sleep) rather than block, because a blocking
+// OpenMPI receive spins a core that the evaluations need.
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -23,6 +25,7 @@
 #include <vector>
 
 #include "tarsus/run/evaluator.hpp"
+#include "tarsus/run/objective.hpp"
 
 namespace tarsus::run {
 
@@ -47,8 +50,10 @@ class MpiSession {
   bool released_ = false;
 };
 
-// Ranks ≥ 1: serve evaluations until rank 0 says stop. threads ≤ 0: all cores.
-void mpi_worker_main(MpiSession& session, int threads);
+// Ranks ≥ 1: serve evaluations until rank 0 says stop. threads ≤ 0: all cores. The
+// environments rank 0 names are looked up in `objectives` (another registry: tests).
+void mpi_worker_main(MpiSession& session, int threads,
+                     const ObjectiveRegistry& objectives = builtin_objectives());
 
 // Rank 0 of a session with at least one worker.
 class MpiPool {
