@@ -56,10 +56,13 @@ void run_experiment_cmd(const ExperimentOptions& o) {
     run::builtin_objectives().get(env, o.config, "experiment.environments");
   run::RunDirectory dir{c.out_dir};
   if (dir.has_store()) {
-    // Resuming: the configuration must be the one the experiment started with.
+    // Resuming: the configuration must be the one the experiment started with, but for
+    // the threads and where the directory is (one moved or copied elsewhere resumes with
+    // --out).
     run::RunConfig saved = run::load_run_config(dir, "--out");
     run::RunConfig a = saved, b = c;
     a.threads = b.threads = 0;
+    a.out_dir = b.out_dir = "";
     if (run::config_to_toml(a) != run::config_to_toml(b))
       throw InputError(o.config, "", "differs from the configuration of the experiment in '" +
                                          dir.root.string() +

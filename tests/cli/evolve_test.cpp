@@ -201,4 +201,27 @@ TEST(Experiment, RepeatsRunAndResumeSkipsDone) {
   EXPECT_EQ(run("experiment '" + f.string() + "'").exit_code, 2);
 }
 
+TEST(Experiment, AMovedRunDirectoryResumesWithOut) {
+  const fs::path d = scratch("experiment_moved");
+  const fs::path f = d / "exp.toml";
+  const std::string body = "\"\nlegs = \"none\"\n[experiment]\nrepeats = 2\nenvironments = [\"shape-target\"]\n";
+  write(f, "[ga]\ngenerations = 2\n[output]\ndir = \"" + (d / "run").string() + body);
+  const Result r = run("experiment '" + f.string() + "' --threads 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  fs::rename(d / "run", d / "moved");
+  // The saved [output] dir names the old place; --out says where the directory is now.
+  const Result again = run("experiment '" + f.string() + "' --out '" + (d / "moved").string() + "' --json");
+  ASSERT_EQ(again.exit_code, 0) << again.out;
+  const auto j = nlohmann::json::parse(r.out), k = nlohmann::json::parse(again.out);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_TRUE(k["runs"][i]["skipped"].get<bool>());
+    EXPECT_EQ(k["runs"][i]["best"], j["runs"][i]["best"]);
+  }
+  // Any other difference is still refused.
+  write(f, "[ga]\ngenerations = 3\n[output]\ndir = \"" + (d / "run").string() + body);
+  const Result changed = run("experiment '" + f.string() + "' --out '" + (d / "moved").string() + "'", true);
+  EXPECT_EQ(changed.exit_code, 2);
+  EXPECT_NE(changed.out.find("differs from the configuration"), std::string::npos) << changed.out;
+}
+
 }  // namespace
