@@ -2,9 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <mutex>
+#include <optional>
 #include <set>
+#include <string>
 #include <thread>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "test_objectives.hpp"
 
@@ -96,6 +103,68 @@ TEST(Evaluator, OneObjectivePerWorker) {
   for (const auto& r : ev.evaluate(requests(g))) EXPECT_TRUE(r.ok());
   EXPECT_LE(instances.size(), 3u);
 }
+
+#ifdef _OPENMP
+// Scores each genome with the OpenMP team size its evaluation would get.
+class OpenMpWidthObjective : public Objective {
+ public:
+  EvaluationRecord evaluate(const Genome&, const EvalContext&) const override {
+    EvaluationRecord r;
+    r.fitness = omp_get_max_threads();
+    return r;
+  }
+};
+
+// OMP_NUM_THREADS unset for the test's lifetime, restored after.
+class NoOmpNumThreads {
+ public:
+  NoOmpNumThreads() {
+    if (const char* v = std::getenv("OMP_NUM_THREADS")) saved_ = v;
+    ::unsetenv("OMP_NUM_THREADS");
+  }
+  ~NoOmpNumThreads() {
+    if (saved_) ::setenv("OMP_NUM_THREADS", saved_->c_str(), 1);
+  }
+
+ private:
+  std::optional<std::string> saved_;
+};
+
+// Evaluations side by side share the cores: with 2 evaluation threads on 2 cores each
+// evaluation's OpenMP loops run on 1 thread (not 2 each: 4 threads on 2 cores), with 1
+// evaluation thread on 4 cores on 4, and the caller's own setting is left as it was.
+TEST(Evaluator, EvaluationsSideBySideShareTheCoresWithOpenMp) {
+  const NoOmpNumThreads env;
+  EXPECT_EQ(openmp_threads_per_evaluation(2, 2), 1);
+  EXPECT_EQ(openmp_threads_per_evaluation(2, 8), 4);
+  EXPECT_EQ(openmp_threads_per_evaluation(3, 2), 1);
+  EXPECT_GE(openmp_threads_per_evaluation(1, 0), 1);  // the machine's cores
+  const std::vector<Genome> g = genomes(6, 4);
+  const ObjectiveFactory width = [] { return std::make_unique<OpenMpWidthObjective>(); };
+  omp_set_num_threads(3);
+  {
+    Evaluator ev(width, 2, 2);
+    EXPECT_EQ(ev.openmp_threads(), 1);
+    for (const auto& r : ev.evaluate(requests(g))) EXPECT_EQ(r.fitness, 1.0);
+  }
+  {
+    Evaluator ev(width, 1, 4);  // on the calling thread
+    for (const auto& r : ev.evaluate(requests(g))) EXPECT_EQ(r.fitness, 4.0);
+  }
+  EXPECT_EQ(omp_get_max_threads(), 3);
+  omp_set_num_threads(omp_get_num_procs());
+}
+
+// A user's OMP_NUM_THREADS is left alone.
+TEST(Evaluator, OmpNumThreadsIsRespected) {
+  const NoOmpNumThreads env;
+  ::setenv("OMP_NUM_THREADS", "2", 1);
+  EXPECT_EQ(openmp_threads_per_evaluation(2, 2), 0);
+  Evaluator ev([] { return std::make_unique<OpenMpWidthObjective>(); }, 2, 2);
+  EXPECT_EQ(ev.openmp_threads(), 0);
+  ::unsetenv("OMP_NUM_THREADS");
+}
+#endif
 
 TEST(EvalCache, IdenticalGenomesEvaluatedOnce) {
   std::atomic<int> calls{0};

@@ -38,6 +38,28 @@ using RecordDoneFn = std::function<void(std::size_t index, const EvaluationRecor
 // Implemented by the thread pool below and by MpiEvaluator (run/mpi_evaluator.hpp, built
 // with TARSUS_WITH_MPI), which sends the batch to MPI worker ranks and reports each
 // record on the calling thread as it comes back.
+// OpenMP threads for each of `threads` evaluations running at once on `cores` cores
+// (≤ 0: the machine's): max(1, cores / threads). A physics kernel that is itself parallel
+// (the gravel DEM) would otherwise open a team as wide as the machine inside every
+// evaluation thread, and the oversubscribed teams wait on each other at every barrier:
+// two gravel strides side by side on 2 cores took 1.4× as long each. 0 when
+// OMP_NUM_THREADS is set (the user's choice stands) or without OpenMP. Results do not
+// depend on it (the DEM is bit-identical for any thread count).
+int openmp_threads_per_evaluation(int threads, int cores);
+
+// Sets the calling thread's OpenMP team size (an OpenMP setting is per thread) for its
+// lifetime and puts the old one back; n ≤ 0 changes nothing.
+class ScopedOpenMpThreads {
+ public:
+  explicit ScopedOpenMpThreads(int n);
+  ~ScopedOpenMpThreads();
+  ScopedOpenMpThreads(const ScopedOpenMpThreads&) = delete;
+  ScopedOpenMpThreads& operator=(const ScopedOpenMpThreads&) = delete;
+
+ private:
+  int saved_ = 0;
+};
+
 class BatchEvaluator {
  public:
   virtual ~BatchEvaluator() = default;
@@ -49,13 +71,16 @@ class BatchEvaluator {
 class Evaluator : public BatchEvaluator {
  public:
   // threads ≤ 0: std::thread::hardware_concurrency(). With 1 thread evaluation runs on
-  // the calling thread.
-  Evaluator(const ObjectiveFactory& factory, int threads);
+  // the calling thread. cores: the cores this evaluator may use (≤ 0: the machine's);
+  // each evaluation's OpenMP loops (the gravel DEM) run on openmp_threads_per_evaluation
+  // of them, so evaluations side by side never ask for more threads than there are cores.
+  Evaluator(const ObjectiveFactory& factory, int threads, int cores = 0);
   ~Evaluator();
   Evaluator(const Evaluator&) = delete;
   Evaluator& operator=(const Evaluator&) = delete;
 
   int threads() const override { return static_cast<int>(objectives_.size()); }
+  int openmp_threads() const { return omp_threads_; }  // 0: OpenMP's own (OMP_NUM_THREADS)
   std::vector<EvaluationRecord> evaluate(const std::vector<EvalRequest>& batch,
                                          const RecordDoneFn& on_done = {}) override;
 
@@ -72,6 +97,7 @@ class Evaluator : public BatchEvaluator {
   const std::vector<EvalRequest>* batch_ = nullptr;
   std::vector<EvaluationRecord>* out_ = nullptr;
   const RecordDoneFn* on_done_ = nullptr;
+  int omp_threads_ = 0;
   std::mutex done_mutex_;           // serialises on_done calls
   std::exception_ptr done_error_;   // the first exception thrown by on_done (rethrown)
   std::atomic<std::size_t> next_{0};

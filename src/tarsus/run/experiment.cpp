@@ -25,7 +25,9 @@ std::vector<ExperimentRunSummary> run_experiment(const RunConfig& config, const 
   ExperimentExecutor ex;
   ex.concurrent_runs = concurrent;
   ex.make_evaluator = [&](std::size_t e) -> std::unique_ptr<BatchEvaluator> {
-    return std::make_unique<Evaluator>(factories[e], per_run);
+    // Each run's evaluator gets its share of the cores, and each evaluation its share of
+    // that (OpenMP inside the physics).
+    return std::make_unique<Evaluator>(factories[e], per_run, std::max(1, threads / concurrent));
   };
   return run_experiment(config, dir, ex, on_finished, on_generation);
 }

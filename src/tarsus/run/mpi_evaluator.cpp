@@ -170,7 +170,10 @@ WorkerTask decode_task(const std::string& text, const GenomeLimits& limits) {
 // sent) and takes tasks from a local queue; the MPI thread forwards tasks and results.
 class LocalPool {
  public:
-  LocalPool(std::vector<ObjectiveFactory> factories, int threads) : factories_(std::move(factories)) {
+  // A rank's --threads are its cores: each evaluation's OpenMP loops get one of them
+  // (OMP_NUM_THREADS, when set, decides instead).
+  LocalPool(std::vector<ObjectiveFactory> factories, int threads)
+      : factories_(std::move(factories)), omp_threads_(openmp_threads_per_evaluation(threads, threads)) {
     for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { run(); });
   }
   ~LocalPool() {
@@ -199,6 +202,7 @@ class LocalPool {
 
  private:
   void run() {
+    const ScopedOpenMpThreads omp(omp_threads_);
     std::vector<std::unique_ptr<Objective>> objectives(factories_.size());
     for (;;) {
       WorkerTask t;
@@ -229,6 +233,7 @@ class LocalPool {
   }
 
   std::vector<ObjectiveFactory> factories_;
+  int omp_threads_ = 0;
   std::vector<std::thread> threads_;
   std::mutex m_, build_m_;
   std::condition_variable cv_;
