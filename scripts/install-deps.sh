@@ -4,7 +4,7 @@
 set -euo pipefail
 
 build_pkgs=(g++ cmake make pkg-config libeigen3-dev libopenmesh-dev nlohmann-json3-dev
-  libcli11-dev libtomlplusplus-dev libsqlite3-dev libopenmpi-dev openmpi-bin)
+  libcli11-dev libtomlplusplus-dev libsqlite3-dev libopenmpi-dev openmpi-bin sqlite3 xz-utils)
 test_pkgs=(libgtest-dev libgmock-dev libbenchmark-dev calculix-ccx python3-scipy chromium)
 
 want=("${build_pkgs[@]}")

@@ -1,0 +1,5 @@
+# The project's scripts (scripts/), run as a user runs them, with the built binary.
+tarsus_add_tests(scripts DEPS tarsus::core nlohmann_json::nlohmann_json)
+if(TARGET test_scripts_checkpoint_test)
+  add_dependencies(test_scripts_checkpoint_test tarsus)
+endif()
