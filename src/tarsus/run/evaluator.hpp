@@ -34,17 +34,14 @@ struct EvalRequest {
 // evaluation at once, so a killed run loses none of them.
 using RecordDoneFn = std::function<void(std::size_t index, const EvaluationRecord& record)>;
 
-// What the runner calls to score a batch: records[i] for batch[i], whatever the schedule.
-// Implemented by the thread pool below and by MpiEvaluator (run/mpi_evaluator.hpp, built
-// with TARSUS_WITH_MPI), which sends the batch to MPI worker ranks and reports each
-// record on the calling thread as it comes back.
 // OpenMP threads for each of `threads` evaluations running at once on `cores` cores
 // (≤ 0: the machine's): max(1, cores / threads). A physics kernel that is itself parallel
-// (the gravel DEM) would otherwise open a team as wide as the machine inside every
-// evaluation thread, and the oversubscribed teams wait on each other at every barrier:
-// two gravel strides side by side on 2 cores took 1.4× as long each. 0 when
-// OMP_NUM_THREADS is set (the user's choice stands) or without OpenMP. Results do not
-// depend on it (the DEM is bit-identical for any thread count).
+// (the gravel DEM, the water solver) would otherwise open a team as wide as the machine
+// inside every evaluation thread, and the oversubscribed teams wait on each other at
+// every barrier: gravel strides side by side on 2 cores took 1.28× as long each
+// (docs/gravel.md). 0 when OMP_NUM_THREADS is set (the user's choice stands) or without
+// OpenMP. Results do not depend on it (both solvers are bit-identical for any thread
+// count).
 int openmp_threads_per_evaluation(int threads, int cores);
 
 // Sets the calling thread's OpenMP team size (an OpenMP setting is per thread) for its
@@ -60,6 +57,10 @@ class ScopedOpenMpThreads {
   int saved_ = 0;
 };
 
+// What the runner calls to score a batch: records[i] for batch[i], whatever the schedule.
+// Implemented by the thread pool below and by MpiEvaluator (run/mpi_evaluator.hpp, built
+// with TARSUS_WITH_MPI), which sends the batch to MPI worker ranks and reports each
+// record on the calling thread as it comes back.
 class BatchEvaluator {
  public:
   virtual ~BatchEvaluator() = default;
