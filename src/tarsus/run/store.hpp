@@ -51,12 +51,12 @@ class ExperimentStore {
                         const std::vector<evo::Individual>& survivors,
                         const evo::GenerationStats& stats, double wall_s);
 
-  // Highest generation fully written, if any.
   // An evaluation of `generation` finished before the generation is stored (each is
   // written at once; write_generation clears them), so a killed run loses none.
   void write_pending(const RunKey& run, int generation, const std::string& genome_json,
                      const EvaluationRecord& record);
   std::vector<std::pair<std::string, EvaluationRecord>> load_pending(const RunKey& run, int generation);
+  // Highest generation fully written, if any.
   std::optional<int> last_generation(const RunKey& run);
   // Survivors after `generation`, in rank order.
   std::vector<evo::Individual> load_population(const RunKey& run, int generation);
