@@ -54,11 +54,17 @@ std::vector<std::string> tarsus(std::vector<std::string> args) {
   return args;
 }
 
-// The job as a cluster runs it: mpirun, 3 ranks, on however few cores there are.
-std::vector<std::string> mpirun(std::vector<std::string> args, int ranks = 3) {
+// `program args` under mpirun on `ranks` ranks, on however few cores there are.
+std::vector<std::string> under_mpirun(const std::string& program, const std::vector<std::string>& args, int ranks) {
   std::vector<std::string> cmd = {kMpiexec, "--allow-run-as-root", "--oversubscribe", "-np",
-                                  std::to_string(ranks), TARSUS_BINARY};
+                                  std::to_string(ranks), program};
   cmd.insert(cmd.end(), args.begin(), args.end());
+  return cmd;
+}
+
+// The job as a cluster runs it: tarsus under mpirun, 3 ranks.
+std::vector<std::string> mpirun(std::vector<std::string> args, int ranks = 3) {
+  std::vector<std::string> cmd = under_mpirun(TARSUS_BINARY, args, ranks);
   cmd.push_back("--mpi");
   return cmd;
 }
@@ -178,9 +184,7 @@ TEST_F(Mpi, ExperimentOnThreeRanksEqualsThreaded) {
 // The probe's second evaluation waits for the first one's report (mpi_report_probe.cpp).
 TEST_F(Mpi, EachRecordIsReportedAsItArrives) {
   const fs::path base = fresh_dir("report");
-  const std::vector<std::string> cmd = {kMpiexec, "--allow-run-as-root", "--oversubscribe", "-np", "2",
-                                        kProbe, (base / "flag").string()};
-  const int code = run_logged(cmd, base / "probe.log");
+  const int code = run_logged(under_mpirun(kProbe, {(base / "flag").string()}, 2), base / "probe.log");
   EXPECT_EQ(code, 0) << read_file(base / "probe.log");
   EXPECT_NE(read_file(base / "probe.log").find("reported: 0 1"), std::string::npos) << read_file(base / "probe.log");
 }
