@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <mutex>
 #include <optional>
@@ -105,12 +107,24 @@ TEST(Evaluator, OneObjectivePerWorker) {
 }
 
 #ifdef _OPENMP
-// Scores each genome with the OpenMP team size its evaluation would get.
+// The threads a parallel loop inside an evaluation on this thread gets, as the solvers
+// ask for them.
+int loop_width() {
+  int width = 0;
+#pragma omp parallel num_threads(core::omp_team_size())
+  {
+#pragma omp single
+    width = omp_get_num_threads();
+  }
+  return width;
+}
+
+// Scores each genome with the threads its evaluation's parallel loops get.
 class OpenMpWidthObjective : public Objective {
  public:
   EvaluationRecord evaluate(const Genome&, const EvalContext&) const override {
     EvaluationRecord r;
-    r.fitness = omp_get_max_threads();
+    r.fitness = loop_width();
     return r;
   }
 };
@@ -130,38 +144,103 @@ class NoOmpNumThreads {
   std::optional<std::string> saved_;
 };
 
+// Waits (up to 20 s) for pred; false on time-out.
+template <class Pred>
+bool wait_for(Pred pred) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!pred()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return true;
+}
+
+// Individual 0 measures its loops' width while individual 1 runs beside it, and again
+// after individual 1 has finished; fitness = 10·first + second. Individual 1 measures
+// once, after individual 0's first measurement.
+class TwoPhaseWidthObjective : public Objective {
+ public:
+  TwoPhaseWidthObjective(const core::CoreShare* share, std::atomic<bool>* first_done)
+      : share_(share), first_done_(first_done) {}
+  EvaluationRecord evaluate(const Genome&, const EvalContext& c) const override {
+    EvaluationRecord r;
+    if (c.individual == 0) {
+      if (!wait_for([&] { return share_->running() == 2; })) return r;
+      const int first = loop_width();
+      first_done_->store(true);
+      if (!wait_for([&] { return share_->running() == 1; })) return r;
+      r.fitness = 10 * first + loop_width();
+    } else {
+      if (!wait_for([&] { return first_done_->load(); })) return r;
+      r.fitness = loop_width();
+    }
+    return r;
+  }
+
+ private:
+  const core::CoreShare* share_;
+  std::atomic<bool>* first_done_;
+};
+
 // Evaluations side by side share the cores: with 2 evaluation threads on 2 cores each
-// evaluation's OpenMP loops run on 1 thread (not 2 each: 4 threads on 2 cores), with 1
-// evaluation thread on 4 cores on 4, and the caller's own setting is left as it was.
+// evaluation's OpenMP loops run on 1 thread (not 2 each: 4 threads on 2 cores), a lone
+// evaluation on 4 cores on 4, and the calling thread's own OpenMP setting is untouched.
 TEST(Evaluator, EvaluationsSideBySideShareTheCoresWithOpenMp) {
   const NoOmpNumThreads env;
-  EXPECT_EQ(openmp_threads_per_evaluation(2, 2), 1);
-  EXPECT_EQ(openmp_threads_per_evaluation(2, 8), 4);
-  EXPECT_EQ(openmp_threads_per_evaluation(3, 2), 1);
-  EXPECT_GE(openmp_threads_per_evaluation(1, 0), 1);  // the machine's cores
   const std::vector<Genome> g = genomes(6, 4);
   const ObjectiveFactory width = [] { return std::make_unique<OpenMpWidthObjective>(); };
   omp_set_num_threads(3);
   {
-    Evaluator ev(width, 2, 2);
-    EXPECT_EQ(ev.openmp_threads(), 1);
-    for (const auto& r : ev.evaluate(requests(g))) EXPECT_EQ(r.fitness, 1.0);
-  }
-  {
     Evaluator ev(width, 1, 4);  // on the calling thread
+    ASSERT_NE(ev.core_share(), nullptr);
     for (const auto& r : ev.evaluate(requests(g))) EXPECT_EQ(r.fitness, 4.0);
   }
   EXPECT_EQ(omp_get_max_threads(), 3);
+  EXPECT_EQ(loop_width(), 3);  // outside any evaluation: OpenMP's own setting
   omp_set_num_threads(omp_get_num_procs());
 }
 
-// A user's OMP_NUM_THREADS is left alone.
+// While two evaluations run on 2 cores their loops get one thread each; when one
+// finishes and nothing is left to start, the other's next loops get both cores (the
+// last stride of a generation, the last run of an experiment). Two evaluators sharing
+// one CoreShare (an experiment's runs) count together.
+TEST(Evaluator, TheLastEvaluationRunningGetsTheFreedCores) {
+  const NoOmpNumThreads env;
+  std::vector<Genome> g = genomes(2, 5);
+  {
+    auto share = core::make_core_share(2);
+    std::atomic<bool> first_done{false};
+    Evaluator ev([&] { return std::make_unique<TwoPhaseWidthObjective>(share.get(), &first_done); },
+                 2, share);
+    const auto out = ev.evaluate(requests(g));
+    EXPECT_EQ(out[0].fitness, 12.0);  // 1 beside the other, then 2 alone
+    EXPECT_EQ(out[1].fitness, 1.0);
+    EXPECT_EQ(share->running(), 0);
+  }
+  {
+    // The same across two evaluators on one share, each with one thread.
+    auto share = core::make_core_share(2);
+    std::atomic<bool> first_done{false};
+    const ObjectiveFactory f = [&] {
+      return std::make_unique<TwoPhaseWidthObjective>(share.get(), &first_done);
+    };
+    Evaluator a(f, 1, share), b(f, 1, share);
+    std::vector<EvalRequest> ra = {{&g[0], {1, 0, 1, 0}}}, rb = {{&g[1], {1, 0, 1, 1}}};
+    std::vector<EvaluationRecord> oa, ob;
+    std::thread ta([&] { oa = a.evaluate(ra); }), tb([&] { ob = b.evaluate(rb); });
+    ta.join();
+    tb.join();
+    EXPECT_EQ(oa[0].fitness, 12.0);
+    EXPECT_EQ(ob[0].fitness, 1.0);
+  }
+}
+
+// A user's OMP_NUM_THREADS is left alone: no share, OpenMP's own teams.
 TEST(Evaluator, OmpNumThreadsIsRespected) {
   const NoOmpNumThreads env;
   ::setenv("OMP_NUM_THREADS", "2", 1);
-  EXPECT_EQ(openmp_threads_per_evaluation(2, 2), 0);
   Evaluator ev([] { return std::make_unique<OpenMpWidthObjective>(); }, 2, 2);
-  EXPECT_EQ(ev.openmp_threads(), 0);
+  EXPECT_EQ(ev.core_share(), nullptr);
   ::unsetenv("OMP_NUM_THREADS");
 }
 #endif

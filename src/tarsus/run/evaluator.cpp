@@ -5,42 +5,9 @@
 #include <exception>
 #include <utility>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include "tarsus/genome/genome_json.hpp"
 
 namespace tarsus::run {
-
-ScopedOpenMpThreads::ScopedOpenMpThreads(int n) {
-#ifdef _OPENMP
-  if (n > 0) {
-    saved_ = omp_get_max_threads();
-    omp_set_num_threads(n);
-  }
-#else
-  (void)n;
-#endif
-}
-
-ScopedOpenMpThreads::~ScopedOpenMpThreads() {
-#ifdef _OPENMP
-  if (saved_ > 0) omp_set_num_threads(saved_);
-#endif
-}
-
-int openmp_threads_per_evaluation(int threads, int cores) {
-#ifdef _OPENMP
-  if (std::getenv("OMP_NUM_THREADS") != nullptr) return 0;
-  if (cores <= 0) cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return std::max(1, cores / std::max(1, threads));
-#else
-  (void)threads;
-  (void)cores;
-  return 0;
-#endif
-}
 
 EvaluationRecord Evaluator::evaluate_one(const Objective& objective, const EvalRequest& request) {
   EvaluationRecord r;
@@ -66,9 +33,13 @@ EvaluationRecord Evaluator::evaluate_one(const Objective& objective, const EvalR
   return r;
 }
 
-Evaluator::Evaluator(const ObjectiveFactory& factory, int threads, int cores) {
+Evaluator::Evaluator(const ObjectiveFactory& factory, int threads, int cores)
+    : Evaluator(factory, threads, core::make_core_share(cores)) {}
+
+Evaluator::Evaluator(const ObjectiveFactory& factory, int threads,
+                     std::shared_ptr<core::CoreShare> share)
+    : share_(std::move(share)) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  omp_threads_ = openmp_threads_per_evaluation(threads, cores);
   for (int i = 0; i < threads; ++i) objectives_.push_back(factory());
   if (threads > 1)
     for (int i = 0; i < threads; ++i) workers_.emplace_back([this, i] { worker(static_cast<std::size_t>(i)); });
@@ -84,7 +55,6 @@ Evaluator::~Evaluator() {
 }
 
 void Evaluator::worker(std::size_t w) {
-  const ScopedOpenMpThreads omp(omp_threads_);
   std::uint64_t seen = 0;
   for (;;) {
     {
@@ -97,7 +67,10 @@ void Evaluator::worker(std::size_t w) {
     for (;;) {
       const std::size_t i = next_.fetch_add(1);
       if (i >= batch.size()) break;
-      (*out_)[i] = evaluate_one(*objectives_[w], batch[i]);
+      {
+        const core::ScopedCoreShare running(share_.get());
+        (*out_)[i] = evaluate_one(*objectives_[w], batch[i]);
+      }
       if (*on_done_) {
         std::lock_guard<std::mutex> lock(done_mutex_);
         try {
@@ -119,9 +92,11 @@ std::vector<EvaluationRecord> Evaluator::evaluate(const std::vector<EvalRequest>
   std::vector<EvaluationRecord> out(batch.size());
   if (batch.empty()) return out;
   if (workers_.empty()) {
-    const ScopedOpenMpThreads omp(omp_threads_);
     for (std::size_t i = 0; i < batch.size(); ++i) {
-      out[i] = evaluate_one(*objectives_[0], batch[i]);
+      {
+        const core::ScopedCoreShare running(share_.get());
+        out[i] = evaluate_one(*objectives_[0], batch[i]);
+      }
       if (on_done) on_done(i, out[i]);
     }
     return out;

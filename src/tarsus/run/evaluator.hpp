@@ -20,6 +20,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "tarsus/core/core_share.hpp"
 #include "tarsus/run/objective.hpp"
 
 namespace tarsus::run {
@@ -33,29 +34,6 @@ struct EvalRequest {
 // one call at a time, from whichever thread computed it: the runner stores each finished
 // evaluation at once, so a killed run loses none of them.
 using RecordDoneFn = std::function<void(std::size_t index, const EvaluationRecord& record)>;
-
-// OpenMP threads for each of `threads` evaluations running at once on `cores` cores
-// (≤ 0: the machine's): max(1, cores / threads). A physics kernel that is itself parallel
-// (the gravel DEM, the water solver) would otherwise open a team as wide as the machine
-// inside every evaluation thread, and the oversubscribed teams wait on each other at
-// every barrier: gravel strides side by side on 2 cores took 1.28× as long each
-// (docs/gravel.md). 0 when OMP_NUM_THREADS is set (the user's choice stands) or without
-// OpenMP. Results do not depend on it (both solvers are bit-identical for any thread
-// count).
-int openmp_threads_per_evaluation(int threads, int cores);
-
-// Sets the calling thread's OpenMP team size (an OpenMP setting is per thread) for its
-// lifetime and puts the old one back; n ≤ 0 changes nothing.
-class ScopedOpenMpThreads {
- public:
-  explicit ScopedOpenMpThreads(int n);
-  ~ScopedOpenMpThreads();
-  ScopedOpenMpThreads(const ScopedOpenMpThreads&) = delete;
-  ScopedOpenMpThreads& operator=(const ScopedOpenMpThreads&) = delete;
-
- private:
-  int saved_ = 0;
-};
 
 // What the runner calls to score a batch: records[i] for batch[i], whatever the schedule.
 // Implemented by the thread pool below and by MpiEvaluator (run/mpi_evaluator.hpp, built
@@ -72,16 +50,23 @@ class BatchEvaluator {
 class Evaluator : public BatchEvaluator {
  public:
   // threads ≤ 0: std::thread::hardware_concurrency(). With 1 thread evaluation runs on
-  // the calling thread. cores: the cores this evaluator may use (≤ 0: the machine's);
-  // each evaluation's OpenMP loops (the gravel DEM) run on openmp_threads_per_evaluation
-  // of them, so evaluations side by side never ask for more threads than there are cores.
+  // the calling thread. cores: the cores this evaluator may use (≤ 0: the machine's).
+  // The OpenMP loops inside each evaluation (the gravel DEM, the water solver) share
+  // them with the evaluations running beside it (core/core_share.hpp): one each when
+  // they fill the cores, all of them for the last one left, so evaluations side by side
+  // never ask for more threads than there are cores and no core idles at a batch's end.
+  // Without OpenMP's own OMP_NUM_THREADS, which then decides.
   Evaluator(const ObjectiveFactory& factory, int threads, int cores = 0);
+  // The same with a share that other evaluators use too (an experiment's runs side by
+  // side); nullptr: OpenMP's own teams.
+  Evaluator(const ObjectiveFactory& factory, int threads, std::shared_ptr<core::CoreShare> share);
   ~Evaluator();
   Evaluator(const Evaluator&) = delete;
   Evaluator& operator=(const Evaluator&) = delete;
 
   int threads() const override { return static_cast<int>(objectives_.size()); }
-  int openmp_threads() const { return omp_threads_; }  // 0: OpenMP's own (OMP_NUM_THREADS)
+  // The share the evaluations run in (nullptr with OMP_NUM_THREADS set).
+  const core::CoreShare* core_share() const { return share_.get(); }
   std::vector<EvaluationRecord> evaluate(const std::vector<EvalRequest>& batch,
                                          const RecordDoneFn& on_done = {}) override;
 
@@ -98,7 +83,7 @@ class Evaluator : public BatchEvaluator {
   const std::vector<EvalRequest>* batch_ = nullptr;
   std::vector<EvaluationRecord>* out_ = nullptr;
   const RecordDoneFn* on_done_ = nullptr;
-  int omp_threads_ = 0;
+  std::shared_ptr<core::CoreShare> share_;
   std::mutex done_mutex_;           // serialises on_done calls
   std::exception_ptr done_error_;   // the first exception thrown by on_done (rethrown)
   std::atomic<std::size_t> next_{0};

@@ -5,6 +5,8 @@
 #include <mutex>
 #include <thread>
 
+#include "tarsus/core/core_share.hpp"
+#include "tarsus/run/evaluator.hpp"
 #include "tarsus/run/objective.hpp"
 
 namespace tarsus::run {
@@ -22,12 +24,13 @@ std::vector<ExperimentRunSummary> run_experiment(const RunConfig& config, const 
   const int n_runs = static_cast<int>(config.environments.size()) * config.repeats;
   const int concurrent = std::max(1, std::min(threads, n_runs));
   const int per_run = std::max(1, threads / concurrent);
+  // Every run's evaluations share the same cores for their OpenMP loops: while the runs
+  // fill the machine each evaluation gets its share, and the last run left gets them all.
+  const std::shared_ptr<core::CoreShare> share = core::make_core_share(threads);
   ExperimentExecutor ex;
   ex.concurrent_runs = concurrent;
   ex.make_evaluator = [&](std::size_t e) -> std::unique_ptr<BatchEvaluator> {
-    // Each run's evaluator gets its share of the cores, and each evaluation its share of
-    // that (OpenMP inside the physics).
-    return std::make_unique<Evaluator>(factories[e], per_run, std::max(1, threads / concurrent));
+    return std::make_unique<Evaluator>(factories[e], per_run, share);
   };
   return run_experiment(config, dir, ex, on_finished, on_generation);
 }

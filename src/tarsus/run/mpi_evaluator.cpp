@@ -18,6 +18,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "tarsus/core/core_share.hpp"
 #include "tarsus/genome/genome_json.hpp"
 #include "tarsus/run/objective.hpp"
 #include "tarsus/run/record_json.hpp"
@@ -170,10 +171,11 @@ WorkerTask decode_task(const std::string& text, const GenomeLimits& limits) {
 // sent) and takes tasks from a local queue; the MPI thread forwards tasks and results.
 class LocalPool {
  public:
-  // A rank's --threads are its cores: each evaluation's OpenMP loops get one of them
-  // (OMP_NUM_THREADS, when set, decides instead).
+  // A rank's --threads are its cores: the evaluations running on them share them with
+  // their OpenMP loops, one each when all threads are busy (core/core_share.hpp;
+  // OMP_NUM_THREADS, when set, decides instead).
   LocalPool(std::vector<ObjectiveFactory> factories, int threads)
-      : factories_(std::move(factories)), omp_threads_(openmp_threads_per_evaluation(threads, threads)) {
+      : factories_(std::move(factories)), share_(core::make_core_share(threads)) {
     for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { run(); });
   }
   ~LocalPool() {
@@ -202,7 +204,6 @@ class LocalPool {
 
  private:
   void run() {
-    const ScopedOpenMpThreads omp(omp_threads_);
     std::vector<std::unique_ptr<Objective>> objectives(factories_.size());
     for (;;) {
       WorkerTask t;
@@ -225,6 +226,7 @@ class LocalPool {
           std::lock_guard<std::mutex> lock(build_m_);
           objectives[t.env] = factories_[t.env]();
         }
+        const core::ScopedCoreShare running(share_.get());
         r.record = Evaluator::evaluate_one(*objectives[t.env], {&t.genome, t.context});
       }
       std::lock_guard<std::mutex> lock(m_);
@@ -233,7 +235,7 @@ class LocalPool {
   }
 
   std::vector<ObjectiveFactory> factories_;
-  int omp_threads_ = 0;
+  std::shared_ptr<core::CoreShare> share_;
   std::vector<std::thread> threads_;
   std::mutex m_, build_m_;
   std::condition_variable cv_;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "tarsus/core/core_share.hpp"
+
 namespace tarsus::fluid {
 
 namespace {
@@ -104,7 +106,7 @@ std::vector<double> akinci_volumes(const std::vector<Vec3>& pts, double support_
   grid.init(lo, hi + Vec3::Constant(support_m), support_m);
   grid.build(x.data(), y.data(), z.data(), pts.size());
   const double h2 = support_m * support_m;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(core::omp_team_size())
   for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(pts.size()); ++ii) {
     const std::size_t i = sz(ii);
     int ci, cj, ck;
@@ -366,7 +368,7 @@ void DfsphSolver::find_neighbours() {
   int truncated = 0;
   const std::int64_t na = static_cast<std::int64_t>(active_.size());
   const std::uint8_t* awake = awake_.data();
-#pragma omp parallel for schedule(static) reduction(+ : truncated)
+#pragma omp parallel for schedule(static) num_threads(core::omp_team_size()) reduction(+ : truncated)
   for (std::int64_t a = 0; a < na; ++a) {
     const std::size_t i = sz(active_[sz(a)]);
     const double xi = px_[i], yi = py_[i], zi = pz_[i];
@@ -452,7 +454,7 @@ void DfsphSolver::find_neighbours() {
 // adv_i = Σ_j V0 (v_i − v_j)·∇W_ij + Σ_b V_b (v_i − v_b)·∇W_ib   (= −(Dρ/Dt)/ρ0·(−1))
 void DfsphSolver::divergence_advection() {
   const std::int64_t na = static_cast<std::int64_t>(active_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(core::omp_team_size())
   for (std::int64_t a = 0; a < na; ++a) {
     const std::size_t i = sz(active_[sz(a)]);
     const std::size_t fbase = i * max_fluid_, bbase = i * max_boundary_;
@@ -484,7 +486,7 @@ void DfsphSolver::density_advection(double dt) {
 void DfsphSolver::apply_kappa(double dt) {
   const std::int64_t na = static_cast<std::int64_t>(active_.size());
   const Vec3 o = body_pose_.translation();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(core::omp_team_size())
   for (std::int64_t a = 0; a < na; ++a) {
     const std::size_t i = sz(active_[sz(a)]);
     const std::size_t fbase = i * max_fluid_, bbase = i * max_boundary_;
@@ -566,7 +568,7 @@ void DfsphSolver::non_pressure_forces(double dt) {
   const double eps = 0.01 * kernel_.h * kernel_.h;
   const double g = params_.gravity_mps2;
   const Vec3 o = body_pose_.translation();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(core::omp_team_size())
   for (std::int64_t a = 0; a < na; ++a) {
     const std::size_t i = sz(active_[sz(a)]);
     const std::size_t fbase = i * max_fluid_, bbase = i * max_boundary_;

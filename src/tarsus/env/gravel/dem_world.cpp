@@ -9,11 +9,8 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "tarsus/core/core_share.hpp"
 #include "tarsus/env/gravel/closest_point.hpp"
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace tarsus::gravel {
 namespace {
@@ -258,7 +255,7 @@ bool DemWorld::list_needs_rebuild() const {
   const double lim = 0.25 * skin_ * skin_;  // (skin/2)²
   const int na = int(awake_list_.size());
   int over = 0;
-#pragma omp parallel for schedule(static) reduction(max : over) if(na >= set_.parallel_min_items)
+#pragma omp parallel for schedule(static) num_threads(core::omp_team_size()) reduction(max : over) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
     const double dx = pos_[i].x - x0_[i], dy = pos_[i].y - y0_[i], dz = pos_[i].z - z0_[i];
@@ -349,7 +346,7 @@ void DemWorld::build_neighbour_list() {
   auto visit = [&](int i, auto&& on_pair) {
     for_each_near(i, [i](int j) { return j <= i; }, on_pair);
   };
-#pragma omp parallel for schedule(dynamic, 256) if(n >= set_.parallel_min_items)
+#pragma omp parallel for schedule(dynamic, 256) num_threads(core::omp_team_size()) if(n >= set_.parallel_min_items)
   for (int i = 0; i < n; ++i) {
     int count = 0;
     visit(i, [&](int) { ++count; });
@@ -361,7 +358,7 @@ void DemWorld::build_neighbour_list() {
   pair_j_.resize(npairs);
   pair_i_.resize(npairs);
   hist_.assign(std::size_t(npairs) * kHist, 0.0f);
-#pragma omp parallel for schedule(dynamic, 256) if(n >= set_.parallel_min_items)
+#pragma omp parallel for schedule(dynamic, 256) num_threads(core::omp_team_size()) if(n >= set_.parallel_min_items)
   for (int i = 0; i < n; ++i) {
     int w = row_start_[i];
     visit(i, [&](int j) { pair_j_[w++] = j; });
@@ -838,7 +835,7 @@ void DemWorld::gather_block(int k0, int nb, ContactBlock& b) const {
 
 bool DemWorld::parallel_loop(int items) const {
 #ifdef _OPENMP
-  return items >= set_.parallel_min_items && omp_get_max_threads() > 1;
+  return items >= set_.parallel_min_items && core::omp_team_size() > 1;
 #else
   (void)items;
   return false;
@@ -901,7 +898,7 @@ void DemWorld::pair_forces(double dt) {
     pti_.resize(3 * np);
     ptj_.resize(3 * np);
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(core::omp_team_size())
   for (int q = 0; q < nblocks; ++q) {
     ContactBlock b;
     const int k0 = q * kBlock, nb = std::min(kBlock, nc - k0);
@@ -922,7 +919,7 @@ void DemWorld::pair_forces(double dt) {
 void DemWorld::wall_forces(double dt) {
   const int na = int(awake_list_.size());
   const ContactLaw law = wall_law_;
-#pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
+#pragma omp parallel for schedule(static) num_threads(core::omp_team_size()) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
     const double r = pos_[i].r;
@@ -994,7 +991,7 @@ void DemWorld::body_forces(double dt) {
   const Vec3 org = body_.pose.translation();
   const Vec3 vb = body_.linear_velocity_mps, wb = body_.angular_velocity_radps;
   const ContactLaw law = wall_law_;
-#pragma omp parallel for schedule(dynamic, 16) if(nc >= set_.parallel_min_items)
+#pragma omp parallel for schedule(dynamic, 16) num_threads(core::omp_team_size()) if(nc >= set_.parallel_min_items)
   for (int k = 0; k < nc; ++k) {
     const int i = candidates_[k];
     const double r = pos_[i].r;
@@ -1102,7 +1099,7 @@ void DemWorld::body_forces(double dt) {
 // column first, then the row, each in pair order (= the order of the serial pass).
 void DemWorld::gather() {
   const int na = int(awake_list_.size());
-#pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
+#pragma omp parallel for schedule(static) num_threads(core::omp_team_size()) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
     GrainLoad& l = load_[i];
@@ -1165,7 +1162,7 @@ void DemWorld::kick_drift(double dt) {
   const bool near = near_x_.size() == 3 * size();
   const double* __restrict nx = near_x_.data();
   int over = 0, over_near = 0;
-#pragma omp parallel for schedule(static) reduction(max : over, over_near) if(na >= set_.parallel_min_items)
+#pragma omp parallel for schedule(static) num_threads(core::omp_team_size()) reduction(max : over, over_near) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
     const GrainLoad& l = load_[i];
@@ -1197,7 +1194,7 @@ void DemWorld::kick(double dt) {
   const int na = int(awake_list_.size());
   const double h = 0.5 * dt;
   const Vec3 g = set_.gravity_mps2;
-#pragma omp parallel for schedule(static) if(na >= set_.parallel_min_items)
+#pragma omp parallel for schedule(static) num_threads(core::omp_team_size()) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
     const GrainLoad& l = load_[i];
@@ -1223,7 +1220,7 @@ void DemWorld::bookkeeping(double elapsed_s) {
   // Awake grains: quiet long enough and away from the body → asleep.
   const int na = int(awake_list_.size());
   int changed = 0;
-#pragma omp parallel for schedule(static) reduction(+ : changed) if(na >= set_.parallel_min_items)
+#pragma omp parallel for schedule(static) num_threads(core::omp_team_size()) reduction(+ : changed) if(na >= set_.parallel_min_items)
   for (int k = 0; k < na; ++k) {
     const int i = awake_list_[k];
     const GrainKin& q = kin_[i];
