@@ -107,23 +107,30 @@ TEST(Dfsph, EvenDtSplitsWhatRemainsIntoEqualStableSteps) {
   EXPECT_DOUBLE_EQ(s.even_dt(1e-2, 4e-4), 1e-2 / 25);
 }
 
+// threads 0: the team changes every few steps (1, 2, 1, …), as it does when the
+// evaluation beside this one finishes (core/core_share.hpp).
 std::uint64_t dam_break_hash(int threads) {
-  omp_set_num_threads(threads);
+  omp_set_num_threads(std::max(1, threads));
   FluidParams p;
   p.spacing_m = 0.01;
   const Vec3 lo(0, 0, 0);
   DfsphSolver s(p, lo, Vec3(0.3, 0.05, 0.2));
   s.set_fluid(fill_block(lo, Vec3(0.08, 0.05, 0.12), p.spacing_m));
   s.set_static_boundary(container_walls(p, lo, Vec3(0.3, 0.05, 0.15)));
-  for (int i = 0; i < 40; ++i) s.step(s.stable_dt());
+  for (int i = 0; i < 40; ++i) {
+    if (threads == 0) omp_set_num_threads(1 + (i / 3) % 2);
+    s.step(s.stable_dt());
+  }
   return s.state_hash();
 }
 
 TEST(Dfsph, SameResultForOneAndTwoThreads) {
   const std::uint64_t a = dam_break_hash(1);
   const std::uint64_t b = dam_break_hash(2);
+  const std::uint64_t c = dam_break_hash(0);
   omp_set_num_threads(omp_get_num_procs());
   EXPECT_EQ(a, b);
+  EXPECT_EQ(a, c);
 }
 
 // The active window (FluidParams::active_margin_m): a box standing in resting water, the

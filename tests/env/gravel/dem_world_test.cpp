@@ -176,6 +176,22 @@ TEST(DemWorld, SameResultForOneAndTwoThreads) {
   EXPECT_EQ(h[0], h[1]);
 }
 
+// An evaluation's team can change from one loop to the next (core/core_share.hpp: the
+// cores freed when the evaluation beside it finishes): the same state as on one thread.
+TEST(DemWorld, SameResultWhenTheTeamChangesBetweenSteps) {
+  omp_set_num_threads(1);
+  DemWorld one = make_heap(200, 0.3, 0.6, 11, true, true);
+  DemWorld mixed = make_heap(200, 0.3, 0.6, 11, true, true);
+  const double dt = one.default_time_step_s();
+  for (int k = 0; k < 3000; ++k) one.step(dt);
+  for (int k = 0; k < 3000; ++k) {
+    omp_set_num_threads(1 + (k / 7) % 2);
+    mixed.step(dt);
+  }
+  omp_set_num_threads(2);
+  EXPECT_EQ(one.state_hash(), mixed.state_hash());
+}
+
 TEST(DemWorld, SettledHeapFallsAsleepAndStateRoundTrips) {
   DemWorld w = make_heap(120, 0.3, 0.6, 5, true);
   const double dt = w.default_time_step_s();
