@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The study's experiment at workstation scale (docs/results.md, issue #10), end to end:
+#   experiment (configs/study-workstation.toml: 3 environments × 5 repeats × 15
+#   generations) → cross-evaluation → comparison tables → HTML report → best legs.
+# About a day on 2 cores (soil ~30 min, gravel ~9 h, water ~14 h); `nice` it to keep the
+# machine usable. Re-running continues where it stopped: finished runs are skipped, a
+# killed run resumes from its last stored evaluation, and the cross table is cached in
+# the store. On a fresh clone with a committed checkpoint (checkpoints/, see its
+# README) the store is first rebuilt from it.
+#
+# Usage: scripts/study-workstation.sh [REPORT_DIR]   (default docs/results/study-workstation)
+# Environment: TARSUS (the binary; default build/apps/tarsus/tarsus, built if missing);
+# STUDY_CONFIG, STUDY_RUN and STUDY_CHECKPOINT replace the config, its run directory and
+# the checkpoint folder (the tests run the pipeline on a small config).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+config=${STUDY_CONFIG:-configs/study-workstation.toml}
+run=${STUDY_RUN:-runs/study-workstation}
+checkpoint=${STUDY_CHECKPOINT:-checkpoints/study-workstation}
+out=${1:-docs/results/study-workstation}
+tarsus=${TARSUS:-build/apps/tarsus/tarsus}
+
+if [ ! -x "$tarsus" ]; then
+  scripts/install-deps.sh
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build build -j"$(nproc)" --target tarsus
+  tarsus=build/apps/tarsus/tarsus
+fi
+if [ ! -e "$run/experiment.sqlite" ] && [ -e "$checkpoint/store.sql" ]; then
+  echo "study: rebuilding $run from $checkpoint"
+  scripts/checkpoint.sh restore "$checkpoint" "$run"
+fi
+
+step() { echo "study: $* ($(date -u +%FT%TZ))"; }
+step "experiment"
+"$tarsus" experiment "$config" --out "$run"
+step "cross-evaluation"
+"$tarsus" cross "$run"
+mkdir -p "$out"
+# The stock legs' results of each environment in the experiment (baselines/results/).
+baselines=()
+for env in $(sqlite3 -readonly "$run/experiment.sqlite" "SELECT DISTINCT env FROM runs ORDER BY env"); do
+  [ -e "baselines/results/$env.json" ] && baselines+=(--baseline "baselines/results/$env.json")
+done
+trap 'rm -f "$out/compare.txt.tmp" "$out/compare.json.tmp"' EXIT
+step "comparison tables → $out/compare.txt, compare.json"
+"$tarsus" compare "$run" "${baselines[@]}" > "$out/compare.txt.tmp"
+"$tarsus" compare "$run" "${baselines[@]}" --json > "$out/compare.json.tmp"
+mv "$out/compare.txt.tmp" "$out/compare.txt"
+mv "$out/compare.json.tmp" "$out/compare.json"
+step "report → $out/index.html"
+"$tarsus" report "$run" "${baselines[@]}" -o "$out"
+step "best legs → $out/best"
+"$tarsus" export "$run" --best --svg -o "$out/best"
+step "done: $out/index.html, $out/compare.txt, $out/best/"
