@@ -18,6 +18,32 @@ double seconds_since(Clock::time_point t0) {
 
 inline std::size_t sz(std::int64_t i) { return static_cast<std::size_t>(i); }
 
+// Up to kChunk points of a cell row closer than the support, in row order.
+constexpr int kChunk = 64;
+struct Candidates {
+  std::int32_t s[kChunk];
+  double dx[kChunk], dy[kChunk], dz[kChunk], r2[kChunk];
+};
+
+// Writes every point s of [s0, s1) (at most kChunk) to the next slot and advances past it
+// only when r² < h2: the points within the support, in order, with no branch on the test.
+inline int within_support(double xi, double yi, double zi, const double* x, const double* y,
+                          const double* z, std::int32_t s0, std::int32_t s1, double h2,
+                          Candidates& c) {
+  int m = 0;
+  for (std::int32_t s = s0; s < s1; ++s) {
+    const double dx = xi - x[sz(s)], dy = yi - y[sz(s)], dz = zi - z[sz(s)];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    c.s[m] = s;
+    c.dx[m] = dx;
+    c.dy[m] = dy;
+    c.dz[m] = dz;
+    c.r2[m] = r2;
+    m += r2 < h2 ? 1 : 0;
+  }
+  return m;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------
@@ -370,6 +396,7 @@ void DfsphSolver::find_neighbours() {
   const std::uint8_t* awake = awake_.data();
 #pragma omp parallel for schedule(static) num_threads(core::omp_team_size()) reduction(+ : truncated)
   for (std::int64_t a = 0; a < na; ++a) {
+    Candidates cand;
     const std::size_t i = sz(active_[sz(a)]);
     const double xi = px_[i], yi = py_[i], zi = pz_[i];
     int ci, cj, ck;
@@ -384,10 +411,16 @@ void DfsphSolver::find_neighbours() {
     for (int k = std::max(0, ck - 1); k <= std::min(fg.nz() - 1, ck + 1); ++k)
       for (int j = std::max(0, cj - 1); j <= std::min(fg.ny() - 1, cj + 1); ++j) {
         const int c0 = fg.index(i_lo, j, k), c1 = fg.index(i_hi, j, k) + 1;
-        for (std::int32_t s = fg.cell_start(c0); s < fg.cell_start(c1); ++s) {
-          const double dx = xi - sx_[sz(s)], dy = yi - sy_[sz(s)], dz = zi - sz__[sz(s)];
-          const double r2 = dx * dx + dy * dy + dz * dz;
-          if (r2 >= h2) continue;
+        const std::int32_t row_end = fg.cell_start(c1);
+        for (std::int32_t s0 = fg.cell_start(c0); s0 < row_end; s0 += kChunk) {
+        // Candidates within the support, kept in order without a branch per candidate
+        // (only ~1 in 6 of the row's points is a neighbour, and a mispredicted branch
+        // cost more than the distance itself).
+        const int m = within_support(xi, yi, zi, sx_.data(), sy_.data(), sz__.data(), s0,
+                                     std::min(row_end, s0 + kChunk), h2, cand);
+        for (int c = 0; c < m; ++c) {
+          const std::int32_t s = cand.s[c];
+          const double dx = cand.dx[c], dy = cand.dy[c], dz = cand.dz[c], r2 = cand.r2[c];
           const std::int32_t q = fs[sz(s)];
           if (sz(q) == i) continue;
           if (nf == max_fluid_) {
@@ -411,21 +444,24 @@ void DfsphSolver::find_neighbours() {
           // A held neighbour does not respond to κ_i (as a boundary particle).
           s2 += awake[q] ? ax * ax + ay * ay + az * az : 0.0;
         }
+        }
         const int b0 = bg.index(i_lo, j, k), b1 = bg.index(i_hi, j, k) + 1;
-        for (std::int32_t s = bg.cell_start(b0); s < bg.cell_start(b1); ++s) {
-          const double dx = xi - sbx_[sz(s)], dy = yi - sby_[sz(s)], dz = zi - sbz_[sz(s)];
-          const double r2 = dx * dx + dy * dy + dz * dz;
-          if (r2 >= h2) continue;
+        const std::int32_t brow_end = bg.cell_start(b1);
+        for (std::int32_t s0 = bg.cell_start(b0); s0 < brow_end; s0 += kChunk) {
+        const int m = within_support(xi, yi, zi, sbx_.data(), sby_.data(), sbz_.data(), s0,
+                                     std::min(brow_end, s0 + kChunk), h2, cand);
+        for (int c = 0; c < m; ++c) {
           if (nb == max_boundary_) {
             over = true;
             continue;
           }
-          const double g = kernel_.grad_factor(std::sqrt(r2));
-          nb_idx_[bbase + sz(nb)] = bs[sz(s)];
-          nb_gx_[bbase + sz(nb)] = static_cast<float>(g * dx);
-          nb_gy_[bbase + sz(nb)] = static_cast<float>(g * dy);
-          nb_gz_[bbase + sz(nb)] = static_cast<float>(g * dz);
+          const double g = kernel_.grad_factor(std::sqrt(cand.r2[c]));
+          nb_idx_[bbase + sz(nb)] = bs[sz(cand.s[c])];
+          nb_gx_[bbase + sz(nb)] = static_cast<float>(g * cand.dx[c]);
+          nb_gy_[bbase + sz(nb)] = static_cast<float>(g * cand.dy[c]);
+          nb_gz_[bbase + sz(nb)] = static_cast<float>(g * cand.dz[c]);
           ++nb;
+        }
         }
       }
     // Boundary part of the density and factor (after the fluid part, as Σ_j then Σ_b).
