@@ -130,6 +130,7 @@ void run_evolve(const EvolveOptions& o) {
   }
   run::ExperimentStore store(dir->store_path().string());
   store.set_meta("config_toml", run::config_to_toml(c));
+  store.set_meta("kind", "evolve");  // for `tarsus status` (run/status.hpp)
 
   run::RunSpec spec;
   spec.key = {c.env, 0};

@@ -52,6 +52,7 @@ std::vector<ExperimentRunSummary> run_experiment(const RunConfig& config, const 
   {
     ExperimentStore store(dir.store_path().string());
     store.set_meta("config_toml", config_to_toml(config));
+    store.set_meta("kind", "experiment");  // for `tarsus status` (run/status.hpp)
     for (auto& s : runs) s.skipped = store.run_status(s.key) == std::optional<std::string>("done");
   }
   const int concurrent = std::max(1, executor.concurrent_runs);

@@ -1,0 +1,214 @@
+#include "tarsus/run/status.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "tarsus/core/error.hpp"
+#include "tarsus/run/progress.hpp"
+
+namespace tarsus::run {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Seconds since the newest of the store's files (the database and its write-ahead log) was
+// written.
+std::optional<double> store_age_s(const RunDirectory& dir) {
+  std::optional<fs::file_time_type> newest;
+  for (const fs::path& p : {dir.store_path(), fs::path(dir.store_path().string() + "-wal")}) {
+    std::error_code ec;
+    const auto t = fs::last_write_time(p, ec);
+    if (!ec && (!newest || t > *newest)) newest = t;
+  }
+  if (!newest) return std::nullopt;
+  return std::max(0.0, std::chrono::duration<double>(fs::file_time_type::clock::now() - *newest).count());
+}
+
+int count(Database& db, const std::string& table, const RunKey& k) {
+  Statement s = db.prepare("SELECT count(*) FROM " + table + " WHERE env = ? AND repeat = ?");
+  s.bind(1, k.env).bind(2, k.repeat);
+  return s.step() ? static_cast<int>(s.column_int(0)) : 0;
+}
+
+}  // namespace
+
+ExperimentProgress experiment_progress(const RunDirectory& dir, const std::string& flag, int cores) {
+  if (!dir.has_store())
+    throw InputError(flag, dir.root.string(), "is not a run directory (no experiment.sqlite)");
+  const RunConfig config = load_run_config(dir, flag);
+  ExperimentStore store(dir.store_path().string(), false);
+  Database& db = store.db();
+
+  // The runs the store has begun, with their targets and states.
+  struct Begun {
+    int target;
+    std::string status;
+  };
+  std::map<std::pair<std::string, int>, Begun> begun;
+  {
+    Statement s = db.prepare("SELECT env, repeat, generations_target, status FROM runs");
+    while (s.step())
+      begun[{s.column_text(0), static_cast<int>(s.column_int(1))}] = {static_cast<int>(s.column_int(2)),
+                                                                      s.column_text(3)};
+  }
+  ExperimentProgress p;
+  const std::optional<std::string> kind = store.meta("kind");
+  if (kind) {
+    p.experiment = *kind == "experiment";
+  } else {  // stores written before the kind was recorded
+    p.experiment = begun.size() > 1 ||
+                   (begun.size() == 1 && begun.begin()->first != std::make_pair(config.env, 0));
+  }
+  std::vector<RunKey> keys;
+  if (p.experiment) {
+    for (const auto& env : config.environments)
+      for (int r = 0; r < config.repeats; ++r) keys.push_back({env, r});
+  }
+  for (const auto& [k, b] : begun)  // runs outside the config's plan (none normally)
+    if (std::find(keys.begin(), keys.end(), RunKey{k.first, k.second}) == keys.end())
+      keys.push_back({k.first, k.second});
+
+  std::map<std::string, EnvironmentProgress> envs;
+  std::vector<std::string> env_order;
+  for (const RunKey& k : keys) {
+    RunProgress r;
+    r.key = k;
+    const auto it = begun.find({k.env, k.repeat});
+    r.generations_target = it != begun.end() ? it->second.target : config.generations_for(k.env);
+    r.state = it == begun.end() ? "waiting" : (it->second.status == "done" ? "done" : "started");
+    r.planned = config.ga.population + r.generations_target * config.ga.children;
+    if (it != begun.end()) {
+      Statement s = db.prepare(
+          "SELECT max(generation), sum(wall_s) FROM generations WHERE env = ? AND repeat = ?");
+      s.bind(1, k.env).bind(2, k.repeat);
+      if (s.step() && !s.column_is_null(0)) {
+        r.generation = static_cast<int>(s.column_int(0));
+        r.wall_s = s.column_is_null(1) ? 0.0 : s.column_double(1);
+      }
+      if (r.generation >= 0) {
+        Statement b = db.prepare(
+            "SELECT best FROM generations WHERE env = ? AND repeat = ? AND generation = ?");
+        b.bind(1, k.env).bind(2, k.repeat).bind(3, r.generation);
+        if (b.step() && !b.column_is_null(0)) r.best = b.column_double(0);
+      }
+      r.evaluations = count(db, "individuals", k);
+      r.pending = count(db, "pending", k);
+    }
+    if (!envs.count(k.env)) env_order.push_back(k.env);
+    EnvironmentProgress& e = envs[k.env];
+    e.env = k.env;
+    ++e.runs;
+    e.evaluations += r.evaluations;
+    e.pending += r.pending;
+    e.planned += r.planned;
+    p.runs.push_back(r);
+  }
+  // Time per evaluation in each environment, from its stored generations.
+  std::map<std::string, double> wall;
+  for (const RunProgress& r : p.runs) wall[r.key.env] += r.wall_s;
+  for (auto& [name, e] : envs)
+    if (e.evaluations > 0 && wall[name] > 0.0) e.wall_per_evaluation_s = wall[name] / e.evaluations;
+  bool known = true;
+  double left = 0.0;
+  for (RunProgress& r : p.runs) {
+    EnvironmentProgress& e = envs[r.key.env];
+    if (r.state == "done") {
+      r.remaining_s = 0.0;
+    } else if (e.wall_per_evaluation_s) {
+      r.remaining_s = std::max(0, r.planned - r.evaluations - r.pending) * *e.wall_per_evaluation_s;
+    }
+    if (r.remaining_s) {
+      e.remaining_s = e.remaining_s.value_or(0.0) + *r.remaining_s;
+      left += *r.remaining_s;
+    } else {
+      known = false;
+    }
+  }
+  for (const auto& name : env_order) p.environments.push_back(envs[name]);
+  for (const auto& e : p.environments) {
+    p.evaluations += e.evaluations;
+    p.pending += e.pending;
+    p.planned += e.planned;
+  }
+  if (cores <= 0) cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = config.threads > 0 ? config.threads : cores;
+  p.runs_at_once = p.experiment ? std::max(1, std::min(threads, static_cast<int>(p.runs.size()))) : 1;
+  p.remaining_measured_s = left / p.runs_at_once;
+  if (known) p.remaining_s = p.remaining_measured_s;
+  p.seconds_since_last_write = store_age_s(dir);
+  return p;
+}
+
+std::string to_text(const ExperimentProgress& p, const std::string& dir_label) {
+  std::ostringstream o;
+  char buf[256];
+  o << dir_label << ": " << (p.experiment ? "experiment, " : "evolve run, ") << p.runs.size()
+    << (p.runs.size() == 1 ? " run" : " runs");
+  if (p.experiment) o << ", " << p.runs_at_once << " at a time";
+  if (p.seconds_since_last_write)
+    o << "; last write " << format_duration(*p.seconds_since_last_write) << " ago";
+  o << "\n";
+  std::snprintf(buf, sizeof buf, "  %-16s %-8s %-11s %-17s %s\n", "run", "state", "generation",
+                "evaluations", "best");
+  o << buf;
+  for (const RunProgress& r : p.runs) {
+    const std::string name = r.key.env + " r" + std::to_string(r.key.repeat);
+    const std::string gen = r.generation >= 0 ? std::to_string(r.generation) + "/" +
+                                                    std::to_string(r.generations_target)
+                                              : "-";
+    std::string ev = std::to_string(r.evaluations);
+    if (r.pending > 0) ev += "+" + std::to_string(r.pending);
+    ev += "/" + std::to_string(r.planned);
+    char best[32] = "-";
+    if (r.best) std::snprintf(best, sizeof best, "%.6g", *r.best);
+    std::snprintf(buf, sizeof buf, "  %-16s %-8s %-11s %-17s %s\n", name.c_str(), r.state.c_str(),
+                  gen.c_str(), ev.c_str(), best);
+    o << buf;
+  }
+  o << "  (evaluations: of the stored generations + of the next one stored so far / planned)\n";
+  std::snprintf(buf, sizeof buf, "  %-16s %-17s %-15s %s\n", "environment", "evaluations",
+                "per evaluation", "left (run time)");
+  o << buf;
+  for (const EnvironmentProgress& e : p.environments) {
+    std::string ev = std::to_string(e.evaluations + e.pending) + "/" + std::to_string(e.planned);
+    char per[32] = "-";
+    if (e.wall_per_evaluation_s) {
+      if (*e.wall_per_evaluation_s < 60.0)
+        std::snprintf(per, sizeof per, "%.1f s", *e.wall_per_evaluation_s);
+      else
+        std::snprintf(per, sizeof per, "%s", format_duration(*e.wall_per_evaluation_s).c_str());
+    }
+    std::string left;
+    if (e.evaluations + e.pending >= e.planned && e.remaining_s && *e.remaining_s == 0.0)
+      left = "done";
+    else if (e.remaining_s)
+      left = "~" + format_duration(*e.remaining_s);
+    else
+      left = "no estimate before its first generation";
+    std::snprintf(buf, sizeof buf, "  %-16s %-17s %-15s %s\n", e.env.c_str(), ev.c_str(), per,
+                  left.c_str());
+    o << buf;
+  }
+  const int done = p.evaluations + p.pending;
+  std::snprintf(buf, sizeof buf, "%d of %d evaluations (%.0f %%)", done, p.planned,
+                p.planned > 0 ? 100.0 * done / p.planned : 0.0);
+  o << buf;
+  if (p.remaining_s) {
+    o << (*p.remaining_s > 0.0 ? "; ~" + format_duration(*p.remaining_s) + " left" : "; complete");
+    if (*p.remaining_s > 0.0 && p.runs_at_once > 1)
+      o << " at " << p.runs_at_once << " runs at a time";
+  } else {
+    o << "; time left: more than ~" << format_duration(p.remaining_measured_s)
+      << " (environments without a stored generation not counted)";
+  }
+  o << "\n";
+  return o.str();
+}
+
+}  // namespace tarsus::run

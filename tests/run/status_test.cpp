@@ -1,0 +1,188 @@
+#include "tarsus/run/status.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "tarsus/core/error.hpp"
+#include "tarsus/core/rng.hpp"
+#include "tarsus/genome/genome_json.hpp"
+#include "tarsus/genome/genome.hpp"
+#include "tarsus/run/experiment.hpp"
+#include "test_objectives.hpp"
+
+namespace tarsus::run {
+namespace {
+
+RunConfig small_config() {
+  RunConfig c;
+  c.environments = {"soil", "gravel"};
+  c.repeats = 2;
+  c.threads = 2;
+  c.ga.population = 3;
+  c.ga.children = 3;
+  c.ga.tournament_size = 2;
+  c.ga.generations = 2;
+  c.legs = "none";
+  return c;
+}
+
+RunDirectory fresh_dir(const std::string& name, const RunConfig& c) {
+  const auto root = std::filesystem::temp_directory_path() / ("tarsus_status_" + name);
+  std::filesystem::remove_all(root);
+  return create_run_directory(root, c, "--out");
+}
+
+std::vector<evo::Individual> batch(int generation, std::int64_t first_birth) {
+  std::vector<evo::Individual> v;
+  for (int k = 0; k < 3; ++k) {
+    evo::Individual i;
+    Rng r(9, static_cast<std::uint64_t>(first_birth + k));
+    i.genome = random_genome(r);
+    i.birth = first_birth + k;
+    i.generation = generation;
+    i.index = k;
+    i.record.status = EvalStatus::kOk;
+    i.record.fitness = 2.0 + k - 0.5 * generation;
+    v.push_back(i);
+  }
+  return v;
+}
+
+// Stores generation g of a run: 3 individuals in wall_s seconds.
+void store_generation(ExperimentStore& s, const RunKey& k, int g, double wall_s) {
+  const auto b = batch(g, 3 * g);
+  s.write_generation(k, g, b, std::vector<bool>(3, false), b, evo::compute_stats(b, g), wall_s);
+}
+
+void store_pending(ExperimentStore& s, const RunKey& k, int g, int n) {
+  for (const auto& i : batch(g, 100 + 3 * g))
+    if (n-- > 0) s.write_pending(k, g, genome_to_json(i.genome, -1), i.record);
+}
+
+// Every run is listed in the experiment's order, with its state, generation and stored
+// evaluations; each environment's time per evaluation is its generations' wall time per
+// individual, and the time left is known once every environment has stored a generation.
+TEST(Status, ReportsEachRunAndEstimatesTheTimeLeft) {
+  const RunConfig c = small_config();
+  const RunDirectory dir = fresh_dir("estimate", c);
+  {
+    ExperimentStore s(dir.store_path().string());
+    s.set_meta("kind", "experiment");
+    const RunKey s0{"soil", 0}, s1{"soil", 1}, g0{"gravel", 0};
+    s.begin_run(s0, 1, 2);
+    for (int g = 0; g <= 2; ++g) store_generation(s, s0, g, 6.0);
+    s.finish_run(s0);
+    s.begin_run(s1, 2, 2);
+    store_generation(s, s1, 0, 6.0);
+    store_pending(s, s1, 1, 1);
+    s.begin_run(g0, 1, 2);
+    store_pending(s, g0, 0, 2);
+  }
+  ExperimentProgress p = experiment_progress(dir, "RUN_DIR", 8);
+  EXPECT_TRUE(p.experiment);
+  ASSERT_EQ(p.runs.size(), 4u);
+  EXPECT_EQ(p.runs[0].key, (RunKey{"soil", 0}));
+  EXPECT_EQ(p.runs[0].state, "done");
+  EXPECT_EQ(p.runs[0].generation, 2);
+  EXPECT_EQ(p.runs[0].evaluations, 9);
+  EXPECT_EQ(p.runs[0].planned, 9);
+  ASSERT_TRUE(p.runs[0].best);
+  EXPECT_DOUBLE_EQ(*p.runs[0].best, 1.0);
+  EXPECT_EQ(p.runs[1].state, "started");
+  EXPECT_EQ(p.runs[1].generation, 0);
+  EXPECT_EQ(p.runs[1].evaluations, 3);
+  EXPECT_EQ(p.runs[1].pending, 1);
+  EXPECT_EQ(p.runs[2].key, (RunKey{"gravel", 0}));
+  EXPECT_EQ(p.runs[2].state, "started");
+  EXPECT_EQ(p.runs[2].generation, -1);
+  EXPECT_EQ(p.runs[2].pending, 2);
+  EXPECT_EQ(p.runs[3].state, "waiting");
+  EXPECT_EQ(p.runs_at_once, 2);  // [run] threads = 2
+  ASSERT_EQ(p.environments.size(), 2u);
+  EXPECT_EQ(p.environments[0].env, "soil");
+  ASSERT_TRUE(p.environments[0].wall_per_evaluation_s);
+  EXPECT_DOUBLE_EQ(*p.environments[0].wall_per_evaluation_s, 2.0);  // 24 s / 12
+  ASSERT_TRUE(p.runs[1].remaining_s);
+  EXPECT_DOUBLE_EQ(*p.runs[1].remaining_s, 10.0);  // (9 − 3 − 1) × 2 s
+  EXPECT_FALSE(p.environments[1].wall_per_evaluation_s);
+  EXPECT_FALSE(p.remaining_s);  // gravel has no generation yet
+  EXPECT_EQ(p.evaluations, 12);
+  EXPECT_EQ(p.pending, 3);
+  EXPECT_EQ(p.planned, 36);
+  const std::string text = to_text(p, "RUN");
+  EXPECT_NE(text.find("gravel r1        waiting"), std::string::npos) << text;
+  EXPECT_NE(text.find("soil r1          started  0/2         3+1/9"), std::string::npos) << text;
+  EXPECT_NE(text.find("no estimate before its first generation"), std::string::npos) << text;
+  EXPECT_NE(text.find("15 of 36 evaluations"), std::string::npos) << text;
+  EXPECT_DOUBLE_EQ(p.remaining_measured_s, 10.0 / 2);  // soil r1's 10 s, 2 runs at a time
+  EXPECT_NE(text.find("more than ~5s (environments without a stored generation not counted)"),
+            std::string::npos) << text;
+
+  {
+    ExperimentStore s(dir.store_path().string());
+    store_generation(s, {"gravel", 0}, 0, 30.0);  // clears its pending: 10 s per evaluation
+  }
+  p = experiment_progress(dir, "RUN_DIR", 8);
+  ASSERT_TRUE(p.environments[1].wall_per_evaluation_s);
+  EXPECT_DOUBLE_EQ(*p.environments[1].wall_per_evaluation_s, 10.0);
+  ASSERT_TRUE(p.environments[1].remaining_s);
+  EXPECT_DOUBLE_EQ(*p.environments[1].remaining_s, 60.0 + 90.0);  // r0: 6 left, r1: 9
+  ASSERT_TRUE(p.remaining_s);
+  EXPECT_DOUBLE_EQ(*p.remaining_s, (10.0 + 150.0) / 2);
+  EXPECT_NE(to_text(p, "RUN").find("~1m20s left at 2 runs at a time"), std::string::npos) << to_text(p, "RUN");
+}
+
+// A finished experiment is complete, with nothing left; an evolve run lists its one run.
+TEST(Status, AFinishedExperimentAndAnEvolveRun) {
+  RunConfig c;
+  c.environments = {"curve-a"};
+  c.repeats = 2;
+  c.ga.population = 4;
+  c.ga.children = 4;
+  c.ga.generations = 2;
+  c.legs = "none";
+  const RunDirectory dir = fresh_dir("finished", c);
+  ExperimentExecutor ex;
+  ex.concurrent_runs = 2;
+  ex.make_evaluator = [](std::size_t) -> std::unique_ptr<BatchEvaluator> {
+    return std::make_unique<Evaluator>([] { return std::make_unique<testing::CurveObjective>(); }, 1);
+  };
+  run_experiment(c, dir, ex);
+  const ExperimentProgress p = experiment_progress(dir, "RUN_DIR", 2);
+  EXPECT_TRUE(p.experiment);
+  ASSERT_EQ(p.runs.size(), 2u);
+  for (const auto& r : p.runs) {
+    EXPECT_EQ(r.state, "done");
+    EXPECT_EQ(r.evaluations, 12);
+  }
+  ASSERT_TRUE(p.remaining_s);
+  EXPECT_EQ(*p.remaining_s, 0.0);
+  EXPECT_NE(to_text(p, "RUN").find("24 of 24 evaluations (100 %); complete"), std::string::npos)
+      << to_text(p, "RUN");
+
+  RunConfig e = c;
+  e.env = "curve-a";
+  const RunDirectory one = fresh_dir("evolve", e);
+  {
+    ExperimentStore s(one.store_path().string());
+    s.set_meta("kind", "evolve");
+    s.begin_run({"curve-a", 0}, 1, 2);
+  }
+  const ExperimentProgress q = experiment_progress(one, "RUN_DIR", 2);
+  EXPECT_FALSE(q.experiment);
+  ASSERT_EQ(q.runs.size(), 1u);
+  EXPECT_EQ(q.runs[0].state, "started");
+  EXPECT_EQ(q.runs_at_once, 1);
+}
+
+TEST(Status, AFolderWithoutAStoreIsRefused) {
+  const auto root = std::filesystem::temp_directory_path() / "tarsus_status_none";
+  std::filesystem::create_directories(root);
+  EXPECT_THROW(experiment_progress(RunDirectory{root}, "RUN_DIR"), InputError);
+}
+
+}  // namespace
+}  // namespace tarsus::run
