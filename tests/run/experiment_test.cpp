@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "run_dir_util.hpp"
 #include "test_objectives.hpp"
 
 namespace tarsus::run {
@@ -25,19 +26,10 @@ RunConfig small_config() {
 }
 
 RunDirectory fresh_dir(const std::string& name, const RunConfig& c) {
-  const auto root = std::filesystem::temp_directory_path() / ("tarsus_experiment_" + name);
-  std::filesystem::remove_all(root);
-  return create_run_directory(root, c, "--out");
+  return testing::fresh_run_dir("experiment", name, c);
 }
 
-ExperimentExecutor curve_executor(int concurrent) {
-  ExperimentExecutor ex;
-  ex.concurrent_runs = concurrent;
-  ex.make_evaluator = [](std::size_t) -> std::unique_ptr<BatchEvaluator> {
-    return std::make_unique<Evaluator>([] { return std::make_unique<testing::CurveObjective>(); }, 1);
-  };
-  return ex;
-}
+using testing::curve_executor;
 
 TEST(Experiment, ReportsEveryGenerationOfEveryRunOnceInOrderAndOneAtATime) {
   const RunConfig c = small_config();

@@ -10,8 +10,7 @@
 #include "tarsus/core/rng.hpp"
 #include "tarsus/genome/genome_json.hpp"
 #include "tarsus/genome/genome.hpp"
-#include "tarsus/run/experiment.hpp"
-#include "test_objectives.hpp"
+#include "run_dir_util.hpp"
 
 namespace tarsus::run {
 namespace {
@@ -30,9 +29,7 @@ RunConfig small_config() {
 }
 
 RunDirectory fresh_dir(const std::string& name, const RunConfig& c) {
-  const auto root = std::filesystem::temp_directory_path() / ("tarsus_status_" + name);
-  std::filesystem::remove_all(root);
-  return create_run_directory(root, c, "--out");
+  return testing::fresh_run_dir("status", name, c);
 }
 
 std::vector<evo::Individual> batch(int generation, std::int64_t first_birth) {
@@ -145,12 +142,7 @@ TEST(Status, AFinishedExperimentAndAnEvolveRun) {
   c.ga.generations = 2;
   c.legs = "none";
   const RunDirectory dir = fresh_dir("finished", c);
-  ExperimentExecutor ex;
-  ex.concurrent_runs = 2;
-  ex.make_evaluator = [](std::size_t) -> std::unique_ptr<BatchEvaluator> {
-    return std::make_unique<Evaluator>([] { return std::make_unique<testing::CurveObjective>(); }, 1);
-  };
-  run_experiment(c, dir, ex);
+  run_experiment(c, dir, testing::curve_executor(2));
   const ExperimentProgress p = experiment_progress(dir, "RUN_DIR", 2);
   EXPECT_TRUE(p.experiment);
   ASSERT_EQ(p.runs.size(), 2u);
