@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The study's experiment at workstation scale (docs/results.md, issue #10), end to end:
 #   experiment (configs/study-workstation.toml: 3 environments × 5 repeats × 15
-#   generations) → cross-evaluation → comparison tables → HTML report → best legs.
+#   generations) → cross-evaluation (as the study: one stride, the diagonal stored) → the
+#   same on 4 gravel lanes no leg was selected on (`cross --lanes 4`, ~20 min more) →
+#   comparison tables → HTML report → best legs.
 # About a day on 2 cores (soil ~30 min, gravel ~9 h, water ~14 h); `nice` it to keep the
 # machine usable. Re-running continues where it stopped: finished runs are skipped, a
 # killed run resumes from its last stored evaluation, and the cross table is cached in
@@ -42,7 +44,12 @@ baselines=()
 for env in $(sqlite3 -readonly "$run/experiment.sqlite" "SELECT DISTINCT env FROM runs ORDER BY env"); do
   [ -e "baselines/results/$env.json" ] && baselines+=(--baseline "baselines/results/$env.json")
 done
-trap 'rm -f "$out/compare.txt.tmp" "$out/compare.json.tmp"' EXIT
+trap 'rm -f "$out"/*.tmp' EXIT
+step "cross-evaluation on 4 held-out gravel lanes → $out/cross-lanes4.txt, cross-lanes4.json"
+"$tarsus" cross "$run" --lanes 4 > "$out/cross-lanes4.txt.tmp"
+"$tarsus" cross "$run" --lanes 4 --json > "$out/cross-lanes4.json.tmp"
+mv "$out/cross-lanes4.txt.tmp" "$out/cross-lanes4.txt"
+mv "$out/cross-lanes4.json.tmp" "$out/cross-lanes4.json"
 step "comparison tables → $out/compare.txt, compare.json"
 "$tarsus" compare "$run" "${baselines[@]}" > "$out/compare.txt.tmp"
 "$tarsus" compare "$run" "${baselines[@]}" --json > "$out/compare.json.tmp"

@@ -1,4 +1,4 @@
-// tarsus cross RUN_DIR... [--threads T] [--json]
+// tarsus cross RUN_DIR... [--threads T] [--lanes N] [--json]
 // The cross-evaluation table (analysis/cross_evaluation.hpp): the best leg of each repeat
 // evaluated in every environment of the given runs, cached in the runs' stores.
 #include <memory>
@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "tarsus/analysis/cross_evaluation.hpp"
 #include "tarsus/analysis/experiment_data.hpp"
+#include "tarsus/env/registry.hpp"
 
 namespace tarsus::cli {
 
@@ -16,6 +17,7 @@ namespace {
 struct CrossOptions {
   std::vector<std::string> run_dirs;
   int threads = 0;
+  int lanes = 0;
   bool json = false;
 };
 
@@ -27,10 +29,14 @@ void setup_cross(CLI::App& app) {
       ->required()->type_name("RUN_DIR...");
   sub->add_option("--threads", o->threads, "Evaluation threads, 0 = all cores")
       ->type_name("T")->check(CLI::NonNegativeNumber);
+  sub->add_option("--lanes", o->lanes,
+                  "Gravel: re-evaluate every leg, the diagonal's too, as the mean of N lanes (4: none is "
+                  "the stride the legs were selected on)")
+      ->type_name("N")->check(CLI::Range(2, tarsus::kMaxLanes));
   sub->add_flag("--json", o->json, "Print the table as one JSON object");
   sub->callback([o] {
     const auto data = analysis::load_experiment(o->run_dirs);
-    const auto table = analysis::cross_evaluate(data, analysis::builtin_objective_lookup(), o->threads);
+    const auto table = analysis::cross_evaluate(data, analysis::builtin_objective_lookup(), o->threads, o->lanes);
     print(o->json ? analysis::to_json(table).dump(2) + "\n" : analysis::to_text(table));
   });
 }

@@ -7,6 +7,7 @@
 
 #include "test_runs.hpp"
 #include "tarsus/core/error.hpp"
+#include "tarsus/run/run_config.hpp"
 #include "tarsus/run/sqlite.hpp"
 
 namespace {
@@ -81,6 +82,64 @@ TEST_F(Fixture, RejectedLegsRankWorst) {
   EXPECT_EQ(ab.n_rejected + ab.stats.n, static_cast<int>(ab.fitness.size()));
   const auto j = to_json(t);
   EXPECT_EQ(j["cells"][1]["n_rejected"], ab.n_rejected);
+}
+
+// --lanes: in gravel (an environment with lanes) every leg, the diagonal's too, is
+// evaluated again under [env] lanes = N; soil keeps its stored diagonal and its own
+// configuration. The toy objective scores "gravel with lanes" differently, so the cells
+// show which configuration each came from.
+TEST(CrossEvaluation, LanesReevaluateTheGravelColumnDiagonalIncluded) {
+  const fs::path dir = fs::temp_directory_path() / "tarsus_analysis_cross_lanes";
+  toy::write_toy_run(dir, {"a", "gravel"}, 3);
+  int calls = 0;
+  std::vector<std::string> configs;
+  const ObjectiveLookup lookup = [&](const std::string& env, const std::string& config, const std::string&) {
+    configs.push_back(env + ": " + config);
+    const bool lanes = config.find("lanes = 4") != std::string::npos;
+    return tarsus::run::ObjectiveFactory(
+        [&calls, env, lanes] { return std::make_unique<toy::ToyObjective>(lanes ? "a" : env, &calls); });
+  };
+  const ExperimentData data = load_experiment({dir.string()});
+  const CrossTable t = cross_evaluate(data, lookup, 1, 4);
+  ASSERT_EQ(t.environments, (std::vector<std::string>{"gravel", "a"}));  // the study's order first
+  EXPECT_EQ(t.lanes, (std::vector<int>{4, 1}));
+  // a's column: gravel's 3 legs; gravel's column: all 6 legs, its own 3 included.
+  EXPECT_EQ(t.evaluated, 3 + 6);
+  for (const auto& c : configs)
+    EXPECT_EQ(c.find("lanes = 4") != std::string::npos, c.rfind("gravel", 0) == 0) << c;
+  const auto idx = data.of_env("gravel");
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    const auto& g = data.repeats[idx[k]].best.genome;
+    EXPECT_DOUBLE_EQ(t.cells[0][0].fitness[k], toy::toy_record("a", g).fitness);  // re-evaluated
+  }
+  const auto a_idx = data.of_env("a");
+  for (std::size_t k = 0; k < a_idx.size(); ++k)
+    EXPECT_DOUBLE_EQ(t.cells[1][1].fitness[k], data.repeats[a_idx[k]].best.record.fitness);  // stored
+  EXPECT_EQ(to_json(t)["lanes"]["gravel"], 4);
+  EXPECT_NE(to_text(t).find("gravel re-evaluated like every cell of its column, the mean of 4 lanes"),
+            std::string::npos)
+      << to_text(t);
+  // Cached under the lanes configuration; the plain table is another cache entry.
+  EXPECT_EQ(cross_evaluate(load_experiment({dir.string()}), lookup, 1, 4).cached, 9);
+  const CrossTable plain = cross_evaluate(load_experiment({dir.string()}), lookup, 1);
+  EXPECT_EQ(plain.lanes, (std::vector<int>{1, 1}));
+  EXPECT_EQ(plain.evaluated, 3);  // a's legs in plain gravel; a's column from the cache
+  EXPECT_THROW(cross_evaluate(data, lookup, 1, 99), tarsus::InputError);
+}
+
+TEST(CrossEvaluation, ConfigWithLanesSetsTheEnvSection) {
+  const std::string c = config_with_lanes("[run]\nseed = 3\n[env]\nmaterial = 'x'\n", 4, "t");
+  EXPECT_NE(c.find("lanes = 4"), std::string::npos) << c;
+  EXPECT_NE(c.find("material = 'x'"), std::string::npos) << c;
+  EXPECT_NE(config_with_lanes("[run]\nseed = 3\n", 2, "t").find("[env]"), std::string::npos);
+  // A whole run configuration as a run directory holds it reads back the same, with the lanes.
+  tarsus::run::RunConfig rc;
+  rc.ga.population = 7;
+  const std::string full = config_with_lanes(tarsus::run::config_to_toml(rc), 4, "t");
+  const tarsus::run::RunConfig back = tarsus::run::config_from_toml(full, "t");
+  EXPECT_EQ(back.ga.population, 7);
+  EXPECT_NE(back.passthrough_toml.find("lanes = 4"), std::string::npos) << back.passthrough_toml;
+  EXPECT_NO_THROW(tarsus::run::validate(back, "t"));
 }
 
 TEST(CrossEvaluation, MissingRunDirectory) {

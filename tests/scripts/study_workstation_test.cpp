@@ -36,7 +36,8 @@ TEST(StudyScript, WritesEveryResultAndContinuesWhenRunAgain) {
   const Result first = run_study(d);
   ASSERT_EQ(first.exit_code, 0) << first.out;
   EXPECT_NE(first.out.find("4 evaluated now, 0 from the cache"), std::string::npos) << first.out;
-  for (const char* f : {"index.html", "compare.txt", "compare.json", "best/soil_r0_g1_rank0.stl",
+  for (const char* f : {"index.html", "compare.txt", "compare.json", "cross-lanes4.txt",
+                        "cross-lanes4.json", "best/soil_r0_g1_rank0.stl",
                         "best/soil_r1_g1_rank0.svg", "best/shape-target_r1_g1_rank0.json"})
     EXPECT_TRUE(fs::exists(d / "report" / f)) << f;
   EXPECT_FALSE(fs::exists(d / "report" / "compare.txt.tmp"));

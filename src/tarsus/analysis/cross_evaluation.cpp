@@ -8,9 +8,11 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <toml++/toml.h>
 
 #include "tarsus/analysis/json_util.hpp"
 #include "tarsus/core/error.hpp"
+#include "tarsus/env/registry.hpp"
 #include "tarsus/evo/selection.hpp"
 #include "tarsus/genome/genome_json.hpp"
 #include "tarsus/run/evaluator.hpp"
@@ -53,16 +55,44 @@ std::string fnv1a_hex(const std::string& text) {
   return buf;
 }
 
+std::string config_with_lanes(const std::string& config_toml, int n, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(config_toml, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(source, "", std::string(e.description()));
+  }
+  if (!root["env"].as_table()) root.insert_or_assign("env", toml::table{});
+  root["env"].as_table()->insert_or_assign("lanes", n);
+  std::ostringstream o;
+  o << root << "\n";
+  return o.str();
+}
+
 ObjectiveLookup builtin_objective_lookup() {
   return [](const std::string& env, const std::string& config, const std::string& source) {
     return run::builtin_objectives().get(env, source, "run.env").make(config, source);
   };
 }
 
-CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& lookup, int threads) {
+CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
+                          int lanes) {
+  if (lanes < 0 || lanes > kMaxLanes)
+    throw InputError("--lanes", "", "value " + std::to_string(lanes) + " out of range [2, " +
+                                        std::to_string(kMaxLanes) + "] (0 or 1: as evolved)");
   CrossTable t;
   t.environments = data.environments;
   const std::size_t ne = t.environments.size();
+  // Environments whose strides are samples (check_lanes accepts more than one lane).
+  t.lanes.assign(ne, 1);
+  for (std::size_t e = 0; e < ne && lanes >= 2; ++e) {
+    try {
+      check_lanes(t.environments[e], lanes, "--lanes", "");
+      t.lanes[e] = lanes;
+    } catch (const InputError&) {
+      // deterministic environment: one stride as evolved
+    }
+  }
   auto env_index = [&](const std::string& e) {
     return static_cast<std::size_t>(std::find(t.environments.begin(), t.environments.end(), e) -
                                     t.environments.begin());
@@ -73,10 +103,10 @@ CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& loo
   std::vector<run::ObjectiveFactory> factory(ne);
   for (std::size_t e = 0; e < ne; ++e) {
     const RepeatData& first = data.repeats[data.of_env(t.environments[e]).front()];
-    config[e] = first.config_toml;
-    config_hash[e] = fnv1a_hex(config[e]);
     source[e] = (first.run_dir / "config.toml").string();
-    if (ne > 1) factory[e] = lookup(t.environments[e], config[e], source[e]);
+    config[e] = t.lanes[e] > 1 ? config_with_lanes(first.config_toml, t.lanes[e], source[e]) : first.config_toml;
+    config_hash[e] = fnv1a_hex(config[e]);
+    if (ne > 1 || t.lanes[e] > 1) factory[e] = lookup(t.environments[e], config[e], source[e]);
   }
 
   std::map<std::string, std::unique_ptr<run::ExperimentStore>> stores;
@@ -101,7 +131,7 @@ CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& loo
     std::vector<std::size_t> todo;
     for (std::size_t i = 0; i < nr; ++i) {
       const RepeatData& r = data.repeats[i];
-      if (r.env == t.environments[e]) continue;
+      if (r.env == t.environments[e] && t.lanes[e] == 1) continue;  // the stored fitness
       auto s = store_of(r).db().prepare(
           "SELECT fitness, status FROM cross_evaluations WHERE env = ? AND repeat = ? AND birth = ? "
           "AND target_env = ? AND target_config_hash = ? AND genome = ?");
@@ -191,7 +221,10 @@ nlohmann::json to_json(const CrossTable& t) {
       }
       cells.push_back(j);
     }
-  return {{"environments", t.environments}, {"cells", cells},
+  nlohmann::json lanes = nlohmann::json::object();
+  for (std::size_t e = 0; e < t.environments.size() && e < t.lanes.size(); ++e)
+    lanes[t.environments[e]] = t.lanes[e];
+  return {{"environments", t.environments}, {"cells", cells}, {"lanes", lanes},
           {"evaluated", t.evaluated}, {"cached", t.cached},
           {"fitness_note", "minimised; rejected legs are +inf (null), left out of mean/se, ranked worst in the test"}};
 }
@@ -225,8 +258,16 @@ std::string to_text(const CrossTable& t) {
     }
     s << "\n";
   }
-  s << "(* diagonal: stored fitness, n = repeats per environment; " << t.evaluated << " evaluated now, "
-    << t.cached << " from the cache)\n";
+  s << "(* diagonal: ";
+  bool any_lanes = false;
+  for (std::size_t e = 0; e < t.lanes.size(); ++e)
+    if (t.lanes[e] > 1) {
+      s << t.environments[e] << " re-evaluated like every cell of its column, the mean of " << t.lanes[e]
+        << " lanes; ";
+      any_lanes = true;
+    }
+  s << (any_lanes ? "elsewhere " : "") << "stored fitness, n = repeats per environment; " << t.evaluated
+    << " evaluated now, " << t.cached << " from the cache)\n";
   return s.str();
 }
 

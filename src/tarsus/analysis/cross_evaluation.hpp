@@ -8,6 +8,13 @@
 //   evolved in E (its [robot], [gait], [env] sections), so a column compares legs under
 //   exactly the conditions E's own legs were evolved in.
 // - The diagonal is not re-evaluated: it is the stored fitness of the best leg.
+// - lanes ≥ 2 (`tarsus cross --lanes N`): in every environment with lanes (gravel, where
+//   one stride is one chaotic sample of the packing) every leg, the diagonal's included,
+//   is re-evaluated as the mean over N lanes ([env] lanes = N, env/registry.hpp). The GA
+//   selected its legs on the one stride of lane offset 0, so their stored fitness is
+//   partly that lane's luck, which legs from elsewhere never had; with an even N no lane
+//   is that stride (N = 4: offsets ±1.5, ±4.5 mm), so every cell of the column is measured
+//   alike on strides no leg was selected on.
 // - Rejected legs (e.g. an FEA failure under another environment's loads) have fitness
 //   +inf: they are left out of the mean, counted in n_rejected, and rank worst in the
 //   Mann–Whitney test (replaced by one value above every finite one, so they tie).
@@ -45,12 +52,18 @@ struct CrossCell {
 
 struct CrossTable {
   std::vector<std::string> environments;
+  std::vector<int> lanes;  // per environment: strides averaged per cell (1: as evolved, diagonal stored)
   std::vector<std::vector<CrossCell>> cells;  // [origin][target]
   int evaluated = 0;  // evaluations run now
   int cached = 0;     // read from the stores
 };
 
-CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& lookup, int threads);
+// lanes: 0 or 1 as evolved; 2 … kMaxLanes as above (InputError "--lanes" otherwise).
+CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
+                          int lanes = 0);
+
+// The configuration text with [env] lanes = n.
+std::string config_with_lanes(const std::string& config_toml, int n, const std::string& source);
 
 nlohmann::json to_json(const CrossTable& t);
 std::string to_text(const CrossTable& t);

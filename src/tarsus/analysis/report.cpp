@@ -66,6 +66,10 @@ std::string cross_table_html(const CrossTable& t) {
     s << "</tr>";
   }
   s << "</tbody></table>";
+  for (std::size_t e = 0; e < t.lanes.size(); ++e)
+    if (t.lanes[e] > 1)
+      s << "<p><small>" << esc(t.environments[e]) << ": every leg, the diagonal's included, re-evaluated as the mean of "
+        << t.lanes[e] << " lanes</small></p>";
   return s.str();
 }
 
