@@ -1,7 +1,7 @@
 // tarsus status RUN_DIR [--json]
 // How far an experiment or evolve run has got (run/status.hpp): each run's generation and
-// stored evaluations, each environment's time per evaluation, and the time left. Reads
-// the store only: safe beside the run that writes it.
+// stored evaluations, each environment's time per evaluation, and the time left. Opens
+// the store read-only: safe beside the run that writes it.
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>

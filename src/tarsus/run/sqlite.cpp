@@ -28,6 +28,16 @@ Database::Database(const std::string& path, bool create) : path_(path) {
   sqlite3_busy_timeout(db_, 60000);
 }
 
+Database::Database(const std::string& path, ReadOnly) : path_(path) {
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw std::runtime_error("sqlite: cannot open '" + path + "' to read: " + msg);
+  }
+  sqlite3_busy_timeout(db_, 60000);
+}
+
 Database::~Database() { sqlite3_close(db_); }
 
 void Database::exec(const std::string& sql) {

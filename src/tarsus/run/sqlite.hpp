@@ -17,6 +17,9 @@ class Database {
  public:
   // Opens (creating if needed) with a busy timeout so parallel writers wait for each other.
   explicit Database(const std::string& path, bool create = true);
+  // Read-only (no schema, no writes; `tarsus status` beside a running experiment).
+  struct ReadOnly {};
+  Database(const std::string& path, ReadOnly);
   ~Database();
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;

@@ -42,8 +42,7 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
   if (!dir.has_store())
     throw InputError(flag, dir.root.string(), "is not a run directory (no experiment.sqlite)");
   const RunConfig config = load_run_config(dir, flag);
-  ExperimentStore store(dir.store_path().string(), false);
-  Database& db = store.db();
+  Database db(dir.store_path().string(), Database::ReadOnly{});
 
   // The runs the store has begun, with their targets and states.
   struct Begun {
@@ -58,7 +57,11 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
                                                                       s.column_text(3)};
   }
   ExperimentProgress p;
-  const std::optional<std::string> kind = store.meta("kind");
+  std::optional<std::string> kind;
+  {
+    Statement s = db.prepare("SELECT value FROM meta WHERE key = 'kind'");
+    if (s.step()) kind = s.column_text(0);
+  }
   if (kind) {
     p.experiment = *kind == "experiment";
   } else {  // stores written before the kind was recorded

@@ -15,6 +15,7 @@
 
 #include "tarsus/run/run_config.hpp"
 #include "tarsus/run/run_directory.hpp"
+#include "tarsus/run/sqlite.hpp"
 #include "tarsus/run/store.hpp"
 
 namespace tarsus::run {
