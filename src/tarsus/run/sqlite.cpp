@@ -17,23 +17,19 @@ namespace {
 }  // namespace
 
 Database::Database(const std::string& path, bool create) : path_(path) {
-  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0) |
-                    SQLITE_OPEN_FULLMUTEX;
-  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
-    const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw std::runtime_error("sqlite: cannot open '" + path + "': " + msg);
-  }
-  sqlite3_busy_timeout(db_, 60000);
+  open(SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0) | SQLITE_OPEN_FULLMUTEX, "");
 }
 
 Database::Database(const std::string& path, ReadOnly) : path_(path) {
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK) {
+  open(SQLITE_OPEN_READONLY | SQLITE_OPEN_FULLMUTEX, " to read");
+}
+
+void Database::open(int flags, const char* purpose) {
+  if (sqlite3_open_v2(path_.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
-    throw std::runtime_error("sqlite: cannot open '" + path + "' to read: " + msg);
+    throw std::runtime_error("sqlite: cannot open '" + path_ + "'" + purpose + ": " + msg);
   }
   sqlite3_busy_timeout(db_, 60000);
 }

@@ -30,6 +30,8 @@ class Database {
   const std::string& path() const { return path_; }
 
  private:
+  void open(int flags, const char* purpose);  // throws std::runtime_error naming the file
+
   sqlite3* db_ = nullptr;
   std::string path_;
 };
