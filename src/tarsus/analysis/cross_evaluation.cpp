@@ -83,16 +83,10 @@ CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& loo
   CrossTable t;
   t.environments = data.environments;
   const std::size_t ne = t.environments.size();
-  // Environments whose strides are samples (check_lanes accepts more than one lane).
+  // Environments whose strides are samples get the lanes; the others one stride, as evolved.
   t.lanes.assign(ne, 1);
-  for (std::size_t e = 0; e < ne && lanes >= 2; ++e) {
-    try {
-      check_lanes(t.environments[e], lanes, "--lanes", "");
-      t.lanes[e] = lanes;
-    } catch (const InputError&) {
-      // deterministic environment: one stride as evolved
-    }
-  }
+  for (std::size_t e = 0; e < ne; ++e)
+    if (lanes >= 2 && has_lanes(t.environments[e])) t.lanes[e] = lanes;
   auto env_index = [&](const std::string& e) {
     return static_cast<std::size_t>(std::find(t.environments.begin(), t.environments.end(), e) -
                                     t.environments.begin());

@@ -78,13 +78,15 @@ std::unique_ptr<Environment> make_environment(const std::string& name,
 
 double lane_offset_m(int lane, int lanes) { return (lane - 0.5 * (lanes - 1)) * kLaneSpacingM; }
 
+bool has_lanes(const std::string& name) { return name == "gravel"; }
+
 void check_lanes(const std::string& name, int lanes, const std::string& source,
                  const std::string& field) {
   if (lanes < 1 || lanes > kMaxLanes)
     throw InputError(source, field,
                      "value " + std::to_string(lanes) + " out of range [1, " +
                          std::to_string(kMaxLanes) + "]");
-  if (lanes > 1 && name != "gravel")
+  if (lanes > 1 && !has_lanes(name))
     throw InputError(source, field,
                      "value " + std::to_string(lanes) + ": more than one lane is for gravel only "
                      "(soil and water strides are not chaotic samples)");

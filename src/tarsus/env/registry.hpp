@@ -38,9 +38,12 @@ inline constexpr double kLaneSpacingM = 0.003;
 inline constexpr int kMaxLanes = 15;
 double lane_offset_m(int lane, int lanes);
 
+// Whether an environment's stride is one chaotic sample that more lanes average (gravel;
+// soil and water strides are deterministic).
+bool has_lanes(const std::string& name);
+
 // Throws InputError(source, field, ...) for lanes outside [1, kMaxLanes] or more than one
-// for an environment other than gravel (soil and water strides are deterministic, not
-// chaotic samples).
+// for an environment without lanes (has_lanes).
 void check_lanes(const std::string& name, int lanes, const std::string& source,
                  const std::string& field);
 // One environment per lane (lanes = 1: the plain path, offset 0), after check_lanes.
