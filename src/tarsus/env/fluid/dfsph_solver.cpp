@@ -413,55 +413,55 @@ void DfsphSolver::find_neighbours() {
         const int c0 = fg.index(i_lo, j, k), c1 = fg.index(i_hi, j, k) + 1;
         const std::int32_t row_end = fg.cell_start(c1);
         for (std::int32_t s0 = fg.cell_start(c0); s0 < row_end; s0 += kChunk) {
-        // Candidates within the support, kept in order without a branch per candidate
-        // (only ~1 in 6 of the row's points is a neighbour, and a mispredicted branch
-        // cost more than the distance itself).
-        const int m = within_support(xi, yi, zi, sx_.data(), sy_.data(), sz__.data(), s0,
-                                     std::min(row_end, s0 + kChunk), h2, cand);
-        for (int c = 0; c < m; ++c) {
-          const std::int32_t s = cand.s[c];
-          const double dx = cand.dx[c], dy = cand.dy[c], dz = cand.dz[c], r2 = cand.r2[c];
-          const std::int32_t q = fs[sz(s)];
-          if (sz(q) == i) continue;
-          if (nf == max_fluid_) {
-            over = true;
-            continue;
+          // Candidates within the support, kept in order without a branch per candidate
+          // (only ~1 in 6 of the row's points is a neighbour, and a mispredicted branch
+          // cost more than the distance itself).
+          const int m = within_support(xi, yi, zi, sx_.data(), sy_.data(), sz__.data(), s0,
+                                       std::min(row_end, s0 + kChunk), h2, cand);
+          for (int c = 0; c < m; ++c) {
+            const std::int32_t s = cand.s[c];
+            const double dx = cand.dx[c], dy = cand.dy[c], dz = cand.dz[c], r2 = cand.r2[c];
+            const std::int32_t q = fs[sz(s)];
+            if (sz(q) == i) continue;
+            if (nf == max_fluid_) {
+              over = true;
+              continue;
+            }
+            const double r = std::sqrt(r2);
+            const double g = kernel_.grad_factor(r);
+            const float fx = static_cast<float>(g * dx), fy = static_cast<float>(g * dy),
+                        fz = static_cast<float>(g * dz);
+            nf_idx_[fbase + sz(nf)] = q;
+            nf_gx_[fbase + sz(nf)] = fx;
+            nf_gy_[fbase + sz(nf)] = fy;
+            nf_gz_[fbase + sz(nf)] = fz;
+            ++nf;
+            d += v0_ * kernel_.W(r);
+            const double ax = v0_ * fx, ay = v0_ * fy, az = v0_ * fz;
+            gx += ax;
+            gy += ay;
+            gz += az;
+            // A held neighbour does not respond to κ_i (as a boundary particle).
+            s2 += awake[q] ? ax * ax + ay * ay + az * az : 0.0;
           }
-          const double r = std::sqrt(r2);
-          const double g = kernel_.grad_factor(r);
-          const float fx = static_cast<float>(g * dx), fy = static_cast<float>(g * dy),
-                      fz = static_cast<float>(g * dz);
-          nf_idx_[fbase + sz(nf)] = q;
-          nf_gx_[fbase + sz(nf)] = fx;
-          nf_gy_[fbase + sz(nf)] = fy;
-          nf_gz_[fbase + sz(nf)] = fz;
-          ++nf;
-          d += v0_ * kernel_.W(r);
-          const double ax = v0_ * fx, ay = v0_ * fy, az = v0_ * fz;
-          gx += ax;
-          gy += ay;
-          gz += az;
-          // A held neighbour does not respond to κ_i (as a boundary particle).
-          s2 += awake[q] ? ax * ax + ay * ay + az * az : 0.0;
-        }
         }
         const int b0 = bg.index(i_lo, j, k), b1 = bg.index(i_hi, j, k) + 1;
         const std::int32_t brow_end = bg.cell_start(b1);
         for (std::int32_t s0 = bg.cell_start(b0); s0 < brow_end; s0 += kChunk) {
-        const int m = within_support(xi, yi, zi, sbx_.data(), sby_.data(), sbz_.data(), s0,
-                                     std::min(brow_end, s0 + kChunk), h2, cand);
-        for (int c = 0; c < m; ++c) {
-          if (nb == max_boundary_) {
-            over = true;
-            continue;
+          const int m = within_support(xi, yi, zi, sbx_.data(), sby_.data(), sbz_.data(), s0,
+                                       std::min(brow_end, s0 + kChunk), h2, cand);
+          for (int c = 0; c < m; ++c) {
+            if (nb == max_boundary_) {
+              over = true;
+              continue;
+            }
+            const double g = kernel_.grad_factor(std::sqrt(cand.r2[c]));
+            nb_idx_[bbase + sz(nb)] = bs[sz(cand.s[c])];
+            nb_gx_[bbase + sz(nb)] = static_cast<float>(g * cand.dx[c]);
+            nb_gy_[bbase + sz(nb)] = static_cast<float>(g * cand.dy[c]);
+            nb_gz_[bbase + sz(nb)] = static_cast<float>(g * cand.dz[c]);
+            ++nb;
           }
-          const double g = kernel_.grad_factor(std::sqrt(cand.r2[c]));
-          nb_idx_[bbase + sz(nb)] = bs[sz(cand.s[c])];
-          nb_gx_[bbase + sz(nb)] = static_cast<float>(g * cand.dx[c]);
-          nb_gy_[bbase + sz(nb)] = static_cast<float>(g * cand.dy[c]);
-          nb_gz_[bbase + sz(nb)] = static_cast<float>(g * cand.dz[c]);
-          ++nb;
-        }
         }
       }
     // Boundary part of the density and factor (after the fluid part, as Σ_j then Σ_b).
