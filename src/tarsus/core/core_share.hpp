@@ -20,7 +20,7 @@ class CoreShare {
   explicit CoreShare(int cores);  // ≤ 0: the machine's cores
   int cores() const { return cores_; }
   int running() const { return running_.load(std::memory_order_relaxed); }
-  // The team of each running evaluation (as if one more were running when none is).
+  // The team of each running evaluation (all the cores while none is running).
   int team() const;
   void enter() { running_.fetch_add(1, std::memory_order_relaxed); }
   void leave() { running_.fetch_sub(1, std::memory_order_relaxed); }
@@ -35,7 +35,8 @@ class CoreShare {
 std::shared_ptr<CoreShare> make_core_share(int cores);
 
 // For the calling thread's lifetime of this object: counts one evaluation running in
-// `share` and makes omp_team_size() answer from it. nullptr does nothing. Not nestable.
+// `share` and makes omp_team_size() answer from it; the share it replaces on this thread
+// answers again after it. nullptr does nothing.
 class ScopedCoreShare {
  public:
   explicit ScopedCoreShare(CoreShare* share);

@@ -55,7 +55,7 @@ class Evaluator : public BatchEvaluator {
   // them with the evaluations running beside it (core/core_share.hpp): one each when
   // they fill the cores, all of them for the last one left, so evaluations side by side
   // never ask for more threads than there are cores and no core idles at a batch's end.
-  // Without OpenMP's own OMP_NUM_THREADS, which then decides.
+  // With OMP_NUM_THREADS set there is no share, and that setting decides.
   Evaluator(const ObjectiveFactory& factory, int threads, int cores = 0);
   // The same with a share that other evaluators use too (an experiment's runs side by
   // side); nullptr: OpenMP's own teams.

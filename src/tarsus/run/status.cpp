@@ -78,6 +78,7 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
       keys.push_back({k.first, k.second});
 
   std::map<std::string, EnvironmentProgress> envs;
+  std::map<std::string, double> wall;  // of each environment's stored generations
   std::vector<std::string> env_order;
   for (const RunKey& k : keys) {
     RunProgress r;
@@ -110,11 +111,10 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
     e.evaluations += r.evaluations;
     e.pending += r.pending;
     e.planned += r.planned;
+    wall[k.env] += r.wall_s;
     p.runs.push_back(r);
   }
   // Time per evaluation in each environment, from its stored generations.
-  std::map<std::string, double> wall;
-  for (const RunProgress& r : p.runs) wall[r.key.env] += r.wall_s;
   for (auto& [name, e] : envs)
     if (e.evaluations > 0 && wall[name] > 0.0) e.wall_per_evaluation_s = wall[name] / e.evaluations;
   bool known = true;

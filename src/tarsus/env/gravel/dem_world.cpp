@@ -834,12 +834,7 @@ void DemWorld::gather_block(int k0, int nb, ContactBlock& b) const {
 }
 
 bool DemWorld::parallel_loop(int items) const {
-#ifdef _OPENMP
-  return items >= set_.parallel_min_items && core::omp_team_size() > 1;
-#else
-  (void)items;
-  return false;
-#endif
+  return items >= set_.parallel_min_items && core::omp_team_size() > 1;  // 1 without OpenMP
 }
 
 // Pair forces on top of the wall and body forces already in f, t (awake grains).
