@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The study's experiment at workstation scale (docs/results.md, issue #10), end to end:
 #   experiment (configs/study-workstation.toml: 3 environments × 5 repeats × 15
-#   generations) → cross-evaluation (as the study: one stride, the diagonal stored) → the
-#   same on 4 gravel lanes no leg was selected on (`cross --lanes 4`, ~20 min more) →
-#   comparison tables → HTML report → best legs.
+#   generations) → cross-evaluation (as the study: one stride, the diagonal stored) and the
+#   same on 4 gravel lanes no leg was selected on (`--lanes 4`, ~20 min more) → comparison
+#   tables → HTML report → best legs.
 # About a day on 2 cores (soil ~30 min, gravel ~9 h, water ~14 h); `nice` it to keep the
 # machine usable. Re-running continues where it stopped: finished runs are skipped, a
 # killed run resumes from its last stored evaluation, and the cross table is cached in
@@ -45,18 +45,16 @@ for env in $(sqlite3 -readonly "$run/experiment.sqlite" "SELECT DISTINCT env FRO
   [ -e "baselines/results/$env.json" ] && baselines+=(--baseline "baselines/results/$env.json")
 done
 trap 'rm -f "$out"/*.tmp' EXIT
-step "cross-evaluation on 4 held-out gravel lanes → $out/cross-lanes4.txt, cross-lanes4.json"
-"$tarsus" cross "$run" --lanes 4 > "$out/cross-lanes4.txt.tmp"
-"$tarsus" cross "$run" --lanes 4 --json > "$out/cross-lanes4.json.tmp"
-mv "$out/cross-lanes4.txt.tmp" "$out/cross-lanes4.txt"
-mv "$out/cross-lanes4.json.tmp" "$out/cross-lanes4.json"
+step "cross-evaluation on 4 held-out gravel lanes"
+"$tarsus" cross "$run" --lanes 4
+# Both cross tables come from the store's cache from here on.
 step "comparison tables → $out/compare.txt, compare.json"
-"$tarsus" compare "$run" "${baselines[@]}" > "$out/compare.txt.tmp"
-"$tarsus" compare "$run" "${baselines[@]}" --json > "$out/compare.json.tmp"
+"$tarsus" compare "$run" --lanes 4 "${baselines[@]}" > "$out/compare.txt.tmp"
+"$tarsus" compare "$run" --lanes 4 "${baselines[@]}" --json > "$out/compare.json.tmp"
 mv "$out/compare.txt.tmp" "$out/compare.txt"
 mv "$out/compare.json.tmp" "$out/compare.json"
 step "report → $out/index.html"
-"$tarsus" report "$run" "${baselines[@]}" -o "$out"
+"$tarsus" report "$run" --lanes 4 "${baselines[@]}" -o "$out"
 step "best legs → $out/best"
 "$tarsus" export "$run" --best --svg -o "$out/best"
 step "done: $out/index.html, $out/compare.txt, $out/best/"

@@ -1,4 +1,4 @@
-// tarsus compare RUN_DIR... [--threads T] [--baseline F.json]... [--json]
+// tarsus compare RUN_DIR... [--threads T] [--lanes N] [--baseline F.json]... [--json]
 // The experiment summary (analysis/compare.hpp): fitness and convergence per environment,
 // Mann-Whitney tests between environments, the cross-evaluation table, voxel and
 // Reeb-graph similarity.
@@ -19,6 +19,7 @@ struct CompareOptions {
   std::vector<std::string> run_dirs;
   std::vector<std::string> baselines;
   int threads = 0;
+  int lanes = 0;
   bool json = false;
 };
 
@@ -30,6 +31,10 @@ void setup_compare(CLI::App& app) {
       ->required()->type_name("RUN_DIR...");
   sub->add_option("--threads", o->threads, "Evaluation threads for the cross table, 0 = all cores")
       ->type_name("T")->check(CLI::NonNegativeNumber);
+  sub->add_option("--lanes", o->lanes,
+                  "Also the cross table with every gravel leg, the diagonal's too, re-evaluated as the mean "
+                  "of N lanes (as `tarsus cross --lanes N`)")
+      ->type_name("N");
   sub->add_option("--baseline", o->baselines,
                   "Stock-leg results (`tarsus baseline --env E --out F.json`): evolved best vs best stock leg")
       ->type_name("F.json");
@@ -38,7 +43,7 @@ void setup_compare(CLI::App& app) {
     std::vector<analysis::BaselineSet> sets;
     for (const auto& f : o->baselines) sets.push_back(analysis::read_baseline_file(f));
     const auto data = analysis::load_experiment(o->run_dirs);
-    auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads);
+    auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads, {}, o->lanes);
     c.baselines = analysis::compare_with_baselines(data, sets);
     print(o->json ? analysis::to_json(c).dump(2) + "\n" : analysis::to_text(c));
   });

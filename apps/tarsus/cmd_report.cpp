@@ -1,4 +1,4 @@
-// tarsus report RUN_DIR... -o DIR [--threads T] [--baseline F.json]... [--json]
+// tarsus report RUN_DIR... -o DIR [--threads T] [--lanes N] [--baseline F.json]... [--json]
 // A self-contained HTML report (analysis/report.hpp, docs/report.md): fitness plots with
 // standard-error bands, the cross-evaluation and morphology tables, a three.js viewer of
 // the best legs. Open DIR/index.html in a browser; no network needed.
@@ -22,6 +22,7 @@ struct ReportOptions {
   std::string out;
   std::vector<std::string> baselines;
   int threads = 0;
+  int lanes = 0;
   bool json = false;
 };
 
@@ -34,6 +35,10 @@ void setup_report(CLI::App& app) {
       ->required()->type_name("DIR");
   sub->add_option("--threads", o->threads, "Evaluation threads for the cross table, 0 = all cores")
       ->type_name("T")->check(CLI::NonNegativeNumber);
+  sub->add_option("--lanes", o->lanes,
+                  "Also the cross table with every gravel leg, the diagonal's too, re-evaluated as the mean "
+                  "of N lanes (as `tarsus cross --lanes N`)")
+      ->type_name("N");
   sub->add_option("--baseline", o->baselines,
                   "Stock-leg results (`tarsus baseline --env E --out F.json`): evolved best vs best stock leg")
       ->type_name("F.json");
@@ -43,7 +48,7 @@ void setup_report(CLI::App& app) {
     std::vector<analysis::BaselineSet> sets;
     for (const auto& f : o->baselines) sets.push_back(analysis::read_baseline_file(f));
     const auto data = analysis::load_experiment(o->run_dirs);
-    auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads);
+    auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads, {}, o->lanes);
     c.baselines = analysis::compare_with_baselines(data, sets);
     const int files = analysis::write_report(c, data, o->out, analysis::default_web_dir());
     const std::string index = o->out + "/index.html";

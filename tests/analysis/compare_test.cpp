@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "test_runs.hpp"
+#include "tarsus/core/error.hpp"
 
 namespace {
 
@@ -78,6 +79,40 @@ TEST(Compare, CurvesConvergenceAndTests) {
   const std::string text = to_text(c);
   EXPECT_NE(text.find("converged"), std::string::npos);
   EXPECT_NE(text.find("Cross-evaluation"), std::string::npos);
+}
+
+// --lanes N: the as-evolved table and, when an environment has lanes (gravel), the
+// table again on N lanes; without such an environment no second table; a bad N is refused
+// before anything is evaluated.
+TEST(Compare, LanesAddTheLanesTableWhenAnEnvironmentHasLanes) {
+  const fs::path dir = fs::temp_directory_path() / "tarsus_analysis_compare_lanes";
+  toy::write_toy_run(dir, {"a", "gravel"}, 3);
+  int calls = 0;
+  ObjectiveLookup lookup = [&calls](const std::string& env, const std::string& config, const std::string&) {
+    const bool lanes = config.find("lanes = 4") != std::string::npos;
+    return tarsus::run::ObjectiveFactory(
+        [&calls, env, lanes] { return std::make_unique<toy::ToyObjective>(lanes ? "a" : env, &calls); });
+  };
+  const ExperimentData data = load_experiment({dir.string()});
+  EXPECT_THROW(compare(data, lookup, 1, {}, 99), tarsus::InputError);
+  EXPECT_EQ(calls, 0);
+  const Comparison c = compare(data, lookup, 1, {}, 4);
+  EXPECT_EQ(c.cross.lanes, (std::vector<int>{1, 1}));
+  ASSERT_TRUE(c.cross_lanes.has_value());
+  EXPECT_EQ(c.cross_lanes->lanes, (std::vector<int>{4, 1}));
+  EXPECT_NE(c.cross_lanes->cells[0][0].fitness, c.cross.cells[0][0].fitness);  // re-evaluated
+  const auto j = to_json(c);
+  EXPECT_EQ(j["cross_lanes"]["lanes"]["gravel"], 4);
+  const std::string text = to_text(c);
+  const auto first = text.find("Cross-evaluation");
+  ASSERT_NE(first, std::string::npos);
+  EXPECT_NE(text.find("Cross-evaluation", first + 1), std::string::npos) << text;
+  EXPECT_NE(text.find("the mean of 4 lanes"), std::string::npos) << text;
+  // Without lanes, and in an experiment without an environment that has lanes: one table.
+  EXPECT_TRUE(to_json(compare(data, lookup, 1))["cross_lanes"].is_null());
+  const fs::path plain = fs::temp_directory_path() / "tarsus_analysis_compare_lanes_plain";
+  toy::write_toy_run(plain, {"a", "b"}, 2);
+  EXPECT_FALSE(compare(load_experiment({plain.string()}), lookup, 1, {}, 4).cross_lanes.has_value());
 }
 
 }  // namespace

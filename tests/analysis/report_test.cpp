@@ -45,6 +45,24 @@ TEST(Report, SaysWhichRepeatsAreUnfinished) {
   EXPECT_EQ(report_html(toy_comparison(done), done, "{{FITNESS_TABLE}}").find("unfinished"), std::string::npos);
 }
 
+// compare --lanes: the report shows the lanes table under its own heading; without it the
+// placeholder is left empty.
+TEST(Report, ShowsTheLanesTableWhenThereIsOne) {
+  const fs::path dir = fs::temp_directory_path() / "tarsus_analysis_report_lanes";
+  toy::write_toy_run(dir, {"a", "gravel"}, 2);
+  const ExperimentData data = load_experiment({dir.string()});
+  ObjectiveLookup lookup = [](const std::string& env, const std::string&, const std::string&) {
+    return tarsus::run::ObjectiveFactory([env] { return std::make_unique<toy::ToyObjective>(env, nullptr); });
+  };
+  const std::string tpl = "[{{CROSS_LANES_TABLE}}]";
+  const std::string html = report_html(compare(data, lookup, 1, {}, 4), data, tpl);
+  EXPECT_NE(html.find("The same on 4 lanes (gravel)"), std::string::npos) << html;
+  EXPECT_NE(html.find("re-evaluated as the mean of 4 lanes"), std::string::npos) << html;
+  EXPECT_EQ(report_html(compare(data, lookup, 1), data, tpl), "[]");
+  const std::string page = report_html(compare(data, lookup, 1, {}, 4), data, "{{DATA}}");
+  EXPECT_TRUE(nlohmann::json::parse(page)["cross_lanes"].is_object());
+}
+
 TEST(Report, WritesPageAssetsAndLegs) {
   const fs::path dir = fs::temp_directory_path() / "tarsus_analysis_report_run";
   const fs::path out = fs::temp_directory_path() / "tarsus_analysis_report_out";

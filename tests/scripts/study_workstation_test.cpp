@@ -36,8 +36,7 @@ TEST(StudyScript, WritesEveryResultAndContinuesWhenRunAgain) {
   const Result first = run_study(d);
   ASSERT_EQ(first.exit_code, 0) << first.out;
   EXPECT_NE(first.out.find("4 evaluated now, 0 from the cache"), std::string::npos) << first.out;
-  for (const char* f : {"index.html", "compare.txt", "compare.json", "cross-lanes4.txt",
-                        "cross-lanes4.json", "best/soil_r0_g1_rank0.stl",
+  for (const char* f : {"index.html", "compare.txt", "compare.json", "best/soil_r0_g1_rank0.stl",
                         "best/soil_r1_g1_rank0.svg", "best/shape-target_r1_g1_rank0.json"})
     EXPECT_TRUE(fs::exists(d / "report" / f)) << f;
   EXPECT_FALSE(fs::exists(d / "report" / "compare.txt.tmp"));
@@ -45,6 +44,8 @@ TEST(StudyScript, WritesEveryResultAndContinuesWhenRunAgain) {
   const auto c = nlohmann::json::parse(std::ifstream(d / "report" / "compare.json"));
   ASSERT_EQ(c["baselines"].size(), 1u) << c["baselines"].dump();
   EXPECT_EQ(c["baselines"][0]["environment"], "soil");
+  // --lanes 4 adds a lanes table only for an environment with lanes (gravel): none here.
+  EXPECT_TRUE(c["cross_lanes"].is_null()) << c["cross_lanes"].dump();
   const std::string table = read_file(d / "report" / "compare.txt");
   EXPECT_NE(table.find("Cross-evaluation"), std::string::npos);
   EXPECT_NE(table.find("Reeb-graph similarity"), std::string::npos);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "tarsus/analysis/json_util.hpp"
+#include "tarsus/env/registry.hpp"
 
 namespace tarsus::analysis {
 
@@ -88,12 +89,16 @@ std::vector<EnvironmentTest> final_fitness_tests(const ExperimentData& data) {
 }
 
 Comparison compare(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
-                   const MorphologyOptions& opt) {
+                   const MorphologyOptions& opt, int lanes) {
+  check_lanes_option(lanes);
   Comparison c;
   c.environments = data.environments;
   c.curves = fitness_curves(data);
   c.tests = final_fitness_tests(data);
   c.cross = cross_evaluate(data, lookup, threads);
+  if (lanes >= 2 && std::any_of(data.environments.begin(), data.environments.end(),
+                                [](const std::string& e) { return has_lanes(e); }))
+    c.cross_lanes = cross_evaluate(data, lookup, threads, lanes);
   c.morphology = analyse_morphology(data, opt);
   return c;
 }
@@ -153,6 +158,7 @@ nlohmann::json to_json(const Comparison& c) {
           {"fitness", curves},
           {"final_fitness_tests", tests},
           {"cross", to_json(c.cross)},
+          {"cross_lanes", c.cross_lanes ? to_json(*c.cross_lanes) : nlohmann::json(nullptr)},
           {"morphology", to_json(c.morphology)}};
 }
 
@@ -182,7 +188,9 @@ std::string to_text(const Comparison& c) {
     }
   }
   if (!c.baselines.empty()) s << "\n" << baseline_table_text(c.baselines);
-  s << "\n" << to_text(c.cross) << "\n" << to_text(c.morphology);
+  s << "\n" << to_text(c.cross);
+  if (c.cross_lanes) s << "\n" << to_text(*c.cross_lanes);
+  s << "\n" << to_text(c.morphology);
   return s.str();
 }
 

@@ -9,6 +9,7 @@
 // convergence_index); given per repeat too. The "converged" fitness of a repeat is its
 // last generation's best, mean and worst (over the valid survivors).
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,13 +56,18 @@ struct Comparison {
   std::vector<std::string> environments;
   std::vector<FitnessCurves> curves;
   std::vector<EnvironmentTest> tests;
-  CrossTable cross;
+  CrossTable cross;  // as evolved: one stride per cell, the diagonal stored
+  // With lanes ≥ 2 and an environment that has lanes (gravel): the table again with every
+  // leg of those environments re-evaluated as the mean of that many lanes (cross_evaluate).
+  std::optional<CrossTable> cross_lanes;
   Morphology morphology;
   std::vector<BaselineComparison> baselines;  // set by the caller (--baseline; baseline_comparison.hpp)
 };
 
+// lanes: 0 or 1, the as-evolved table only; 2 … kMaxLanes, also cross_lanes (InputError
+// "--lanes" out of range, before any evaluation).
 Comparison compare(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
-                   const MorphologyOptions& opt = {});
+                   const MorphologyOptions& opt = {}, int lanes = 0);
 
 nlohmann::json to_json(const FitnessCurves& c);
 nlohmann::json to_json(const Comparison& c);

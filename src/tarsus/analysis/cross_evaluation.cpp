@@ -75,11 +75,15 @@ ObjectiveLookup builtin_objective_lookup() {
   };
 }
 
-CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
-                          int lanes) {
+void check_lanes_option(int lanes) {
   if (lanes < 0 || lanes > kMaxLanes)
     throw InputError("--lanes", "", "value " + std::to_string(lanes) + " out of range [2, " +
                                         std::to_string(kMaxLanes) + "] (0 or 1: as evolved)");
+}
+
+CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
+                          int lanes) {
+  check_lanes_option(lanes);
   CrossTable t;
   t.environments = data.environments;
   const std::size_t ne = t.environments.size();

@@ -58,7 +58,9 @@ struct CrossTable {
   int cached = 0;     // read from the stores
 };
 
-// lanes: 0 or 1 as evolved; 2 … kMaxLanes as above (InputError "--lanes" otherwise).
+// lanes: 0 or 1 as evolved; 2 … kMaxLanes as above (InputError "--lanes" otherwise, from
+// check_lanes_option).
+void check_lanes_option(int lanes);
 CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
                           int lanes = 0);
 

@@ -73,6 +73,23 @@ std::string cross_table_html(const CrossTable& t) {
   return s.str();
 }
 
+// The lanes table (compare --lanes) under its own heading: which environments and why.
+std::string cross_lanes_html(const CrossTable& t) {
+  std::ostringstream s;
+  std::string envs;
+  int n = 1;
+  for (std::size_t e = 0; e < t.lanes.size(); ++e)
+    if (t.lanes[e] > 1) {
+      envs += (envs.empty() ? "" : ", ") + t.environments[e];
+      n = t.lanes[e];
+    }
+  s << "<h3>The same on " << n << " lanes (" << esc(envs) << ")</h3><p>A " << esc(envs)
+    << " stride is one chaotic sample, and the legs evolved there were selected on that one stride. Here every leg, "
+       "the diagonal's too, is evaluated on "
+    << n << " lanes no leg was selected on, and each cell is the mean over the lanes.</p>" << cross_table_html(t);
+  return s.str();
+}
+
 std::string averages_html(const EnvAverages& a, const std::vector<std::string>& envs, const char* unit) {
   std::ostringstream s;
   s << "<table class=\"grid\"><thead><tr><th></th>";
@@ -196,7 +213,9 @@ nlohmann::json report_data(const Comparison& c, const ExperimentData& data) {
   nlohmann::json curves = nlohmann::json::array();
   for (const auto& x : c.curves) curves.push_back(to_json(x));
   return {{"tarsus_version", kVersion}, {"environments", c.environments}, {"fitness", curves},
-          {"cross", to_json(c.cross)}, {"morphology", to_json(c.morphology)}, {"legs", legs}};
+          {"cross", to_json(c.cross)},
+          {"cross_lanes", c.cross_lanes ? to_json(*c.cross_lanes) : nlohmann::json(nullptr)},
+          {"morphology", to_json(c.morphology)}, {"legs", legs}};
 }
 
 std::string report_html(const Comparison& c, const ExperimentData& data, const std::string& html_template) {
@@ -212,6 +231,7 @@ std::string report_html(const Comparison& c, const ExperimentData& data, const s
   replace_all(page, "{{RUNS}}", runs.str());
   replace_all(page, "{{FITNESS_TABLE}}", fitness_table_html(c));
   replace_all(page, "{{CROSS_TABLE}}", cross_table_html(c.cross));
+  replace_all(page, "{{CROSS_LANES_TABLE}}", c.cross_lanes ? cross_lanes_html(*c.cross_lanes) : "");
   replace_all(page, "{{VOXEL_COUNTS}}", voxel_counts_html(c.morphology));
   replace_all(page, "{{AGREEMENT}}", averages_html(c.morphology.agreement_avg, c.environments, " %"));
   replace_all(page, "{{JACCARD}}", averages_html(c.morphology.jaccard_avg, c.environments, ""));
