@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace tarsus::fluid {
 namespace {
@@ -56,6 +57,22 @@ TYPED_TEST(KernelTest, GradientMatchesFiniteDifference) {
     const double r = 0.01 * i / 100.0, e = 1e-8;
     const double dwdr = (k.W(r + e) - k.W(r - e)) / (2 * e);
     EXPECT_NEAR(k.grad_factor(r) * r, dwdr, 1e-5 * std::abs(k.W0()) / 0.01 + 1e-6);
+  }
+}
+
+// The branch-free W and ∇W/r of the neighbour sweep (find_neighbours) give the same bits as
+// W and grad_factor: the solver's results must not change with it. Includes r = 0 (the
+// particle itself), the seam at H/2, H and beyond, and r that are not exact multiples.
+TEST(CubicSplineKernel, BranchFreeValuesAreBitIdentical) {
+  const CubicSplineKernel k(0.01);
+  std::vector<double> rs = {0.0, 1e-15, 0.005, std::nextafter(0.005, 0.0), std::nextafter(0.005, 1.0),
+                            0.01, std::nextafter(0.01, 0.0), 0.0100001, 0.02};
+  for (int i = 0; i < 2000; ++i) rs.push_back(1.05e-2 * std::sqrt(i / 2000.0));
+  for (const double r : rs) {
+    double w = -1, g = -1;
+    k.w_and_grad(r, w, g);
+    EXPECT_EQ(w, k.W(r)) << r;
+    EXPECT_EQ(g, k.grad_factor(r)) << r;
   }
 }
 

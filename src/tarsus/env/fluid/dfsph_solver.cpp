@@ -23,7 +23,18 @@ constexpr int kChunk = 64;
 struct Candidates {
   std::int32_t s[kChunk];
   double dx[kChunk], dy[kChunk], dz[kChunk], r2[kChunk];
+  double w[kChunk], g[kChunk];  // W(r) and ∇W/r of each (kernel_values)
 };
+
+// W and ∇W/r of the first m candidates, branch-free: built for AVX2 (4 per vector) and for
+// the x86-64 baseline (2) and picked when the program loads; the same IEEE operations in
+// the same order as CubicSplineKernel::W and grad_factor either way (no fused
+// multiply-add: -ffp-contract=off), so the same bits.
+[[gnu::target_clones("avx2", "default")]]
+void kernel_values(const CubicSplineKernel& kernel, int m, Candidates& c) {
+#pragma omp simd
+  for (int k = 0; k < m; ++k) kernel.w_and_grad(std::sqrt(c.r2[k]), c.w[k], c.g[k]);
+}
 
 // Writes every point s of [s0, s1) (at most kChunk) to the next slot and advances past it
 // only when r² < h2: the points within the support, in order, with no branch on the test.
@@ -418,17 +429,17 @@ void DfsphSolver::find_neighbours() {
           // cost more than the distance itself).
           const int m = within_support(xi, yi, zi, sx_.data(), sy_.data(), sz__.data(), s0,
                                        std::min(row_end, s0 + kChunk), h2, cand);
+          kernel_values(kernel_, m, cand);
           for (int c = 0; c < m; ++c) {
             const std::int32_t s = cand.s[c];
-            const double dx = cand.dx[c], dy = cand.dy[c], dz = cand.dz[c], r2 = cand.r2[c];
+            const double dx = cand.dx[c], dy = cand.dy[c], dz = cand.dz[c];
             const std::int32_t q = fs[sz(s)];
             if (sz(q) == i) continue;
             if (nf == max_fluid_) {
               over = true;
               continue;
             }
-            const double r = std::sqrt(r2);
-            const double g = kernel_.grad_factor(r);
+            const double g = cand.g[c];
             const float fx = static_cast<float>(g * dx), fy = static_cast<float>(g * dy),
                         fz = static_cast<float>(g * dz);
             nf_idx_[fbase + sz(nf)] = q;
@@ -436,7 +447,7 @@ void DfsphSolver::find_neighbours() {
             nf_gy_[fbase + sz(nf)] = fy;
             nf_gz_[fbase + sz(nf)] = fz;
             ++nf;
-            d += v0_ * kernel_.W(r);
+            d += v0_ * cand.w[c];
             const double ax = v0_ * fx, ay = v0_ * fy, az = v0_ * fz;
             gx += ax;
             gy += ay;
@@ -450,12 +461,13 @@ void DfsphSolver::find_neighbours() {
         for (std::int32_t s0 = bg.cell_start(b0); s0 < brow_end; s0 += kChunk) {
           const int m = within_support(xi, yi, zi, sbx_.data(), sby_.data(), sbz_.data(), s0,
                                        std::min(brow_end, s0 + kChunk), h2, cand);
+          kernel_values(kernel_, m, cand);
           for (int c = 0; c < m; ++c) {
             if (nb == max_boundary_) {
               over = true;
               continue;
             }
-            const double g = kernel_.grad_factor(std::sqrt(cand.r2[c]));
+            const double g = cand.g[c];
             nb_idx_[bbase + sz(nb)] = bs[sz(cand.s[c])];
             nb_gx_[bbase + sz(nb)] = static_cast<float>(g * cand.dx[c]);
             nb_gy_[bbase + sz(nb)] = static_cast<float>(g * cand.dy[c]);

@@ -34,6 +34,20 @@ struct CubicSplineKernel {
     return -l * a * a * inv_h / r;
   }
   double W0() const { return k; }
+  // W(r) and grad_factor(r) without a branch (both pieces computed, then selected): the
+  // same expressions, so the same bits, in a loop the compiler can vectorise. r = 0 gives
+  // g = 0 (its division's inf or NaN is discarded by the select).
+  void w_and_grad(double r, double& w, double& g) const {
+    const double q = r * inv_h;
+    const double a = 1.0 - q;
+    const double w_in = k * (6.0 * q * q * q - 6.0 * q * q + 1.0);
+    const double w_out = 2.0 * k * a * a * a;
+    const double g_in = l * q * (3.0 * q - 2.0) * inv_h / r;
+    const double g_out = -l * a * a * inv_h / r;
+    const bool inner = q <= 0.5, outside = q > 1.0;
+    w = outside ? 0.0 : (inner ? w_in : w_out);
+    g = (outside || r <= 1e-12 * h) ? 0.0 : (inner ? g_in : g_out);
+  }
 
   double h, inv_h, k, l;
 };
