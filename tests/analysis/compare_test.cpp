@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "test_runs.hpp"
+#include "tarsus/analysis/json_util.hpp"
 #include "tarsus/core/error.hpp"
 
 namespace {
@@ -79,6 +82,21 @@ TEST(Compare, CurvesConvergenceAndTests) {
   const std::string text = to_text(c);
   EXPECT_NE(text.find("converged"), std::string::npos);
   EXPECT_NE(text.find("Cross-evaluation"), std::string::npos);
+  // Claim 1's start and end: generation 0's mean best beside the final one, and their ratio.
+  const auto& a = curves[0];
+  const std::string line = start_to_final_line(a);
+  EXPECT_EQ(line.rfind(a.env + "  generation 0 → final: best " + format_mean_se(a.best[0].mean, a.best[0].se) +
+                           " → " + format_mean_se(a.final_best.mean, a.final_best.se),
+                       0),
+            0u)
+      << line;
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "(×%.3g)", a.final_best.mean / a.best[0].mean);
+  EXPECT_NE(line.find(ratio), std::string::npos) << line;
+  EXPECT_NE(text.find("  " + line + "\n"), std::string::npos) << text;
+  EXPECT_DOUBLE_EQ(j["fitness"][0]["start"]["best"]["mean"].get<double>(), a.best[0].mean);
+  EXPECT_EQ(j["fitness"][0]["start"]["generation"], 0);
+  EXPECT_TRUE(start_to_final_line(FitnessCurves{}).empty());
 }
 
 // --lanes N: the as-evolved table and, when an environment has lanes (gravel), the

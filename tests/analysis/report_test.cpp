@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "test_runs.hpp"
+#include "tarsus/analysis/html_util.hpp"
 #include "tarsus/core/error.hpp"
 #include "tarsus/core/file_io.hpp"
 
@@ -43,6 +44,10 @@ TEST(Report, SaysWhichRepeatsAreUnfinished) {
   toy::write_toy_run(dir, {"a"}, 2, 2);  // finished: no such note
   const ExperimentData done = load_experiment({dir.string()});
   EXPECT_EQ(report_html(toy_comparison(done), done, "{{FITNESS_TABLE}}").find("unfinished"), std::string::npos);
+  // Generation 0 beside the final generation (claim 1).
+  const Comparison c = toy_comparison(done);
+  EXPECT_NE(report_html(c, done, "{{FITNESS_TABLE}}").find("<li>" + html_escape(start_to_final_line(c.curves[0])) + "</li>"),
+            std::string::npos);
 }
 
 // compare --lanes: the report shows the lanes table under its own heading; without it the

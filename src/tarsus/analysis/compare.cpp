@@ -103,6 +103,22 @@ Comparison compare(const ExperimentData& data, const ObjectiveLookup& lookup, in
   return c;
 }
 
+std::string start_to_final_line(const FitnessCurves& c) {
+  if (c.generation.empty()) return {};
+  auto part = [](const char* name, const MeanSe& a, const MeanSe& b) {
+    std::string s = std::string(name) + " " + format_mean_se(a.mean, a.se) + " → " + format_mean_se(b.mean, b.se);
+    if (std::isfinite(a.mean) && std::isfinite(b.mean) && a.mean != 0.0) {
+      char r[32];
+      std::snprintf(r, sizeof r, " (×%.3g)", b.mean / a.mean);
+      s += r;
+    }
+    return s;
+  };
+  return c.env + "  generation " + std::to_string(c.generation.front()) + " → final: " +
+         part("best", c.best.front(), c.final_best) + ", " + part("mean", c.mean.front(), c.final_mean) + ", " +
+         part("worst", c.worst.front(), c.final_worst);
+}
+
 std::string unfinished_note(const FitnessCurves& c) {
   if (c.unfinished.empty()) return {};
   std::ostringstream s;
@@ -138,6 +154,12 @@ nlohmann::json to_json(const FitnessCurves& c) {
                u.push_back({{"repeat", x.label}, {"generation", x.generation}, {"of", x.of}});
              return u;
            }()},
+          {"start", c.generation.empty()
+                        ? nlohmann::json(nullptr)
+                        : nlohmann::json{{"generation", c.generation.front()},
+                                         {"best", mean_se_json(c.best.front())},
+                                         {"mean", mean_se_json(c.mean.front())},
+                                         {"worst", mean_se_json(c.worst.front())}}},
           {"final", {{"best", mean_se_json(c.final_best)}, {"mean", mean_se_json(c.final_mean)},
                      {"worst", mean_se_json(c.final_worst)}}}};
 }
@@ -179,6 +201,9 @@ std::string to_text(const Comparison& c) {
   }
   for (const auto& x : c.curves)
     if (const std::string note = unfinished_note(x); !note.empty()) s << "  (" << note << ")\n";
+  s << "From the first generation to the final one (mean ± se over repeats; ×: final ÷ first)\n";
+  for (const auto& x : c.curves)
+    if (const std::string line = start_to_final_line(x); !line.empty()) s << "  " << line << "\n";
   if (!c.tests.empty()) {
     s << "Mann-Whitney U between environments (final fitness, two-sided; * p < 0.05)\n";
     for (const auto& t : c.tests) {

@@ -122,6 +122,10 @@ std::string fitness_table_html(const Comparison& c) {
     s << "</small></td></tr>";
   }
   s << "</tbody></table>";
+  s << "<p>From the first generation to the final one (mean ± se over repeats; ×: final ÷ first):</p><ul>";
+  for (const auto& x : c.curves)
+    if (const std::string line = start_to_final_line(x); !line.empty()) s << "<li>" << esc(line) << "</li>";
+  s << "</ul>";
   // Read mid-experiment the "final" columns mix generations; say which repeats they are.
   for (const auto& x : c.curves)
     if (const std::string note = unfinished_note(x); !note.empty()) s << "<p class=\"note\">" << esc(note) << "</p>";
