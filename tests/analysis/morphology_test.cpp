@@ -44,11 +44,22 @@ TEST(Morphology, TablesFromARun) {
   }
   // Environment a evolves small legs, b big ones.
   EXPECT_LT(m.voxel_count_by_env[0].mean, m.voxel_count_by_env[1].mean);
+  // Claim 3's test: a's counts against b's, as the Mann–Whitney of the two samples.
+  ASSERT_EQ(m.voxel_count_tests.size(), 1u);
+  std::vector<double> xa, xb;
+  for (std::size_t i = 0; i < 6; ++i) (m.env_of[i] == "a" ? xa : xb).push_back(m.voxel_counts[i]);
+  const tarsus::MannWhitneyResult want = tarsus::mann_whitney_u(xa, xb);
+  EXPECT_EQ(m.voxel_count_tests[0].env_a, "a");
+  EXPECT_DOUBLE_EQ(m.voxel_count_tests[0].result.u, want.u);
+  EXPECT_DOUBLE_EQ(m.voxel_count_tests[0].result.p, want.p);
+  EXPECT_DOUBLE_EQ(m.voxel_count_tests[0].result.u, 0.0);  // every a leg smaller than every b leg
   const auto j = to_json(m);
   EXPECT_EQ(j["reeb"]["averages"].size(), 3u);  // a-a, a-b, b-b
   EXPECT_EQ(j["agreement_percent"]["matrix"].size(), 6u);
+  EXPECT_DOUBLE_EQ(j["voxel_count_tests"][0]["p"].get<double>(), want.p);
   const std::string text = to_text(m);
   EXPECT_NE(text.find("Reeb"), std::string::npos);
+  EXPECT_NE(text.find("Mann-Whitney U of the voxel counts"), std::string::npos) << text;
   std::printf("%s", text.c_str());
 }
 

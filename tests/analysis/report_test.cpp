@@ -66,6 +66,9 @@ TEST(Report, ShowsTheLanesTableWhenThereIsOne) {
   EXPECT_EQ(report_html(compare(data, lookup, 1), data, tpl), "[]");
   const std::string page = report_html(compare(data, lookup, 1, {}, 4), data, "{{DATA}}");
   EXPECT_TRUE(nlohmann::json::parse(page)["cross_lanes"].is_object());
+  // Claim 3's test under the voxel counts.
+  EXPECT_NE(report_html(compare(data, lookup, 1), data, "{{VOXEL_COUNTS}}").find("Mann–Whitney U of the voxel counts"),
+            std::string::npos);
 }
 
 TEST(Report, WritesPageAssetsAndLegs) {

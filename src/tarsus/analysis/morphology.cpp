@@ -50,6 +50,16 @@ Morphology analyse_morphology(const ExperimentData& data, const MorphologyOption
       if (m.env_of[i] == e) counts.push_back(m.voxel_counts[i]);
     m.voxel_count_by_env.push_back(mean_se(counts));
   }
+  for (std::size_t a = 0; a < m.environments.size(); ++a)
+    for (std::size_t b = a + 1; b < m.environments.size(); ++b) {
+      std::vector<double> x, y;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (m.env_of[i] == m.environments[a]) x.push_back(m.voxel_counts[i]);
+        if (m.env_of[i] == m.environments[b]) y.push_back(m.voxel_counts[i]);
+      }
+      if (!x.empty() && !y.empty())
+        m.voxel_count_tests.push_back({m.environments[a], m.environments[b], mann_whitney_u(x, y)});
+    }
   m.agreement_percent.assign(n, std::vector<double>(n, 100.0));
   m.jaccard.assign(n, std::vector<double>(n, 1.0));
   m.reeb.assign(n, std::vector<double>(n, 1.0));
@@ -121,9 +131,14 @@ nlohmann::json to_json(const Morphology& m) {
                       {"mean", json_number(m.voxel_count_by_env[e].mean)},
                       {"se", json_number(m.voxel_count_by_env[e].se)}});
   }
+  nlohmann::json tests = nlohmann::json::array();
+  for (const auto& t : m.voxel_count_tests)
+    tests.push_back({{"a", t.env_a}, {"b", t.env_b}, {"u", t.result.u}, {"p", t.result.p},
+                     {"method", to_string(t.result.method_used)}, {"significant", t.result.p < 0.05}});
   return {{"legs", m.labels},
           {"leg_env", m.env_of},
           {"voxel_counts", counts},
+          {"voxel_count_tests", tests},
           {"agreement_percent", {{"definition", "100 * cells where both legs agree (both full or both empty) / all grid cells"},
                                  {"matrix", matrix_json(m.agreement_percent)},
                                  {"averages", averages_json(m.agreement_avg, m.environments)}}},
@@ -145,6 +160,14 @@ std::string to_text(const Morphology& m) {
                   format_mean_se(m.voxel_count_by_env[e].mean, m.voxel_count_by_env[e].se).c_str(),
                   m.voxel_count_by_env[e].n);
     s << buf;
+  }
+  if (!m.voxel_count_tests.empty()) {
+    s << "Mann-Whitney U of the voxel counts between environments (two-sided; * p < 0.05)\n";
+    for (const auto& t : m.voxel_count_tests) {
+      std::snprintf(buf, sizeof buf, "  %-10s vs %-10s U = %-6g p = %.4g%s\n", t.env_a.c_str(), t.env_b.c_str(),
+                    t.result.u, t.result.p, t.result.p < 0.05 ? " *" : "");
+      s << buf;
+    }
   }
   averages_text(s, "Voxel agreement % (both full or both empty; within on the diagonal, between off it):",
                 m.agreement_avg, m.environments);

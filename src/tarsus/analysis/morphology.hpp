@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tarsus/analysis/experiment_data.hpp"
+#include "tarsus/analysis/mann_whitney.hpp"
 #include "tarsus/analysis/reeb_graph.hpp"
 #include "tarsus/analysis/summary_stats.hpp"
 #include "tarsus/shape/mesh.hpp"
@@ -29,12 +30,20 @@ struct EnvAverages {
   std::vector<std::vector<MeanSe>> cell;
 };
 
+// Voxel counts of environment a's best legs against b's (claim 3, "soil legs are slimmer
+// than gravel legs"): Mann–Whitney U, two-sided, x = a's repeats.
+struct VoxelCountTest {
+  std::string env_a, env_b;
+  MannWhitneyResult result;
+};
+
 struct Morphology {
   std::vector<std::string> environments;
   std::vector<std::string> labels;   // (legs) "soil r0"
   std::vector<std::string> env_of;   // (legs)
   std::vector<int> voxel_counts;     // (legs)
   std::vector<MeanSe> voxel_count_by_env;  // (environments)
+  std::vector<VoxelCountTest> voxel_count_tests;  // every pair with legs on both sides
   Matrix agreement_percent, jaccard, reeb;  // (legs × legs)
   EnvAverages agreement_avg, jaccard_avg, reeb_avg;
   std::vector<TriangleMesh> meshes;  // (legs) grid frame, metres

@@ -156,6 +156,14 @@ std::string voxel_counts_html(const Morphology& m) {
     s << "</small></td></tr>";
   }
   s << "</tbody></table>";
+  if (!m.voxel_count_tests.empty()) {
+    s << "<p>Mann–Whitney U of the voxel counts between environments (two-sided):</p><table class=\"grid\"><thead>"
+         "<tr><th>a</th><th>b</th><th>U</th><th>p</th></tr></thead><tbody>";
+    for (const auto& t : m.voxel_count_tests)
+      s << "<tr><td>" << esc(t.env_a) << "</td><td>" << esc(t.env_b) << "</td><td>" << t.result.u << "</td><td>"
+        << fmt_p(t.result.p) << (t.result.p < 0.05 ? " *" : "") << "</td></tr>";
+    s << "</tbody></table>";
+  }
   return s.str();
 }
 
