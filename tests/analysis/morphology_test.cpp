@@ -25,6 +25,38 @@ TEST(Morphology, EnvAveragesWithinAndBetween) {
   EXPECT_TRUE(std::isnan(av.cell[1][1].mean));
 }
 
+// Claim 4's permutation test on block matrices whose exact p is known.
+TEST(Morphology, WithinBetweenPermutationTest) {
+  auto block = [](const std::vector<std::string>& env, double within, double between) {
+    Matrix m(env.size(), std::vector<double>(env.size(), 1.0));
+    for (std::size_t i = 0; i < env.size(); ++i)
+      for (std::size_t j = 0; j < env.size(); ++j)
+        if (i != j) m[i][j] = env[i] == env[j] ? within : between;
+    return m;
+  };
+  // 3 + 3 legs: of the C(6,3) = 20 labellings only the true one and its mirror reach the
+  // observed statistic, so p = 2/20.
+  const std::vector<std::string> two = {"a", "b", "a", "b", "a", "b"};
+  const WithinBetweenTest t = within_between_test(block(two, 0.9, 0.2), two);
+  EXPECT_DOUBLE_EQ(t.within, 0.9);
+  EXPECT_DOUBLE_EQ(t.between, 0.2);
+  EXPECT_EQ(t.permutations, 9999);
+  EXPECT_NEAR(t.p, 0.1, 0.01);
+  EXPECT_EQ(within_between_test(block(two, 0.9, 0.2), two).p, t.p);  // deterministic
+  // 5 + 5 + 5 (the study's shape): 6 of 756 756 labellings, p at its floor 1/(1 + 9999).
+  std::vector<std::string> three;
+  for (int k = 0; k < 15; ++k) three.push_back(std::string(1, static_cast<char>('a' + k % 3)));
+  EXPECT_DOUBLE_EQ(within_between_test(block(three, 0.8, 0.5), three).p, 1.0 / 10000.0);
+  // Less alike within than between: no evidence for the claim.
+  EXPECT_GT(within_between_test(block(three, 0.5, 0.8), three).p, 0.99);
+  // Every pair alike: every shuffle ties, p = 1.
+  EXPECT_DOUBLE_EQ(within_between_test(block(three, 0.7, 0.7), three).p, 1.0);
+  // One environment: no between pairs, no test.
+  const std::vector<std::string> one = {"a", "a", "a"};
+  EXPECT_TRUE(std::isnan(within_between_test(block(one, 0.9, 0.2), one).p));
+  EXPECT_NE(within_between_line(t).find("permutation p = 0.1"), std::string::npos) << within_between_line(t);
+}
+
 TEST(Morphology, TablesFromARun) {
   const fs::path dir = fs::temp_directory_path() / "tarsus_analysis_morphology";
   toy::write_toy_run(dir, {"a", "b"}, 3);

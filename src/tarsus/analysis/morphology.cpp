@@ -1,10 +1,13 @@
 #include "tarsus/analysis/morphology.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "tarsus/analysis/json_util.hpp"
 #include "tarsus/analysis/voxel_similarity.hpp"
+#include "tarsus/core/rng.hpp"
 #include "tarsus/shape/voxelize.hpp"
 
 namespace tarsus::analysis {
@@ -75,7 +78,55 @@ Morphology analyse_morphology(const ExperimentData& data, const MorphologyOption
   m.agreement_avg = env_averages(m.agreement_percent, m.env_of, m.environments);
   m.jaccard_avg = env_averages(m.jaccard, m.env_of, m.environments);
   m.reeb_avg = env_averages(m.reeb, m.env_of, m.environments);
+  m.agreement_test = within_between_test(m.agreement_percent, m.env_of);
+  m.jaccard_test = within_between_test(m.jaccard, m.env_of);
+  m.reeb_test = within_between_test(m.reeb, m.env_of);
   return m;
+}
+
+WithinBetweenTest within_between_test(const Matrix& m, const std::vector<std::string>& env_of, int permutations,
+                                      std::uint64_t seed) {
+  const std::size_t n = env_of.size();
+  // Labels as small integers; the statistic for a labelling.
+  std::vector<int> label(n);
+  for (std::size_t i = 0; i < n; ++i)
+    label[i] = static_cast<int>(std::find(env_of.begin(), env_of.end(), env_of[i]) - env_of.begin());
+  auto stat = [&](const std::vector<int>& l, double& within, double& between) {
+    double sw = 0, sb = 0;
+    int nw = 0, nb = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        if (l[i] == l[j]) {
+          sw += m[i][j];
+          ++nw;
+        } else {
+          sb += m[i][j];
+          ++nb;
+        }
+      }
+    within = nw ? sw / nw : std::nan("");
+    between = nb ? sb / nb : std::nan("");
+    return within - between;
+  };
+  WithinBetweenTest t;
+  const double observed = stat(label, t.within, t.between);
+  if (!std::isfinite(observed)) {
+    t.p = std::nan("");
+    return t;
+  }
+  Rng rng(seed, 0x4d616e74656cULL);  // "Mantel"
+  std::vector<int> l = label;
+  int at_least = 0;
+  const double tol = 1e-12 * std::max(1.0, std::abs(observed));
+  for (int k = 0; k < permutations; ++k) {
+    for (std::size_t i = n - 1; i > 0; --i)  // Fisher–Yates
+      std::swap(l[i], l[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(i)))]);
+    double w, b;
+    if (stat(l, w, b) >= observed - tol) ++at_least;
+  }
+  t.permutations = permutations;
+  t.p = (1.0 + at_least) / (1.0 + permutations);
+  return t;
 }
 
 namespace {
@@ -89,6 +140,12 @@ nlohmann::json averages_json(const EnvAverages& a, const std::vector<std::string
                      {"pairs", c.n}, {"mean", json_number(c.mean)}, {"se", json_number(c.se)}});
     }
   return out;
+}
+
+nlohmann::json test_json(const WithinBetweenTest& t) {
+  return {{"within", json_number(t.within)}, {"between", json_number(t.between)}, {"p", json_number(t.p)},
+          {"permutations", t.permutations}, {"alternative", "within > between (one-sided)"},
+          {"significant", std::isfinite(t.p) && t.p < 0.05}};
 }
 
 nlohmann::json matrix_json(const Matrix& m) {
@@ -121,6 +178,15 @@ void averages_text(std::ostringstream& s, const char* title, const EnvAverages& 
 
 }  // namespace
 
+std::string within_between_line(const WithinBetweenTest& t) {
+  char buf[200];
+  if (!std::isfinite(t.p)) return "no within/between test (it needs two environments, one with two legs)";
+  std::snprintf(buf, sizeof buf,
+                "within %.4g vs between %.4g: permutation p = %.3g (one-sided, %d shuffles of the environment labels)%s",
+                t.within, t.between, t.p, t.permutations, t.p < 0.05 ? " *" : "");
+  return buf;
+}
+
 nlohmann::json to_json(const Morphology& m) {
   nlohmann::json counts = nlohmann::json::array();
   for (std::size_t e = 0; e < m.environments.size(); ++e) {
@@ -141,13 +207,16 @@ nlohmann::json to_json(const Morphology& m) {
           {"voxel_count_tests", tests},
           {"agreement_percent", {{"definition", "100 * cells where both legs agree (both full or both empty) / all grid cells"},
                                  {"matrix", matrix_json(m.agreement_percent)},
-                                 {"averages", averages_json(m.agreement_avg, m.environments)}}},
+                                 {"averages", averages_json(m.agreement_avg, m.environments)},
+                                 {"within_between", test_json(m.agreement_test)}}},
           {"jaccard", {{"definition", "|A and B| / |A or B| over full voxels"},
                        {"matrix", matrix_json(m.jaccard)},
-                       {"averages", averages_json(m.jaccard_avg, m.environments)}}},
+                       {"averages", averages_json(m.jaccard_avg, m.environments)},
+                       {"within_between", test_json(m.jaccard_test)}}},
           {"reeb", {{"definition", "Hilaga et al. 2001 multiresolution Reeb graph SIM, 0-1, SIM(M,M) = 1"},
                     {"matrix", matrix_json(m.reeb)},
-                    {"averages", averages_json(m.reeb_avg, m.environments)}}}};
+                    {"averages", averages_json(m.reeb_avg, m.environments)},
+                    {"within_between", test_json(m.reeb_test)}}}};
 }
 
 std::string to_text(const Morphology& m) {
@@ -171,8 +240,11 @@ std::string to_text(const Morphology& m) {
   }
   averages_text(s, "Voxel agreement % (both full or both empty; within on the diagonal, between off it):",
                 m.agreement_avg, m.environments);
+  s << "  " << within_between_line(m.agreement_test) << "\n";
   averages_text(s, "Voxel Jaccard |A∩B|/|A∪B|:", m.jaccard_avg, m.environments);
+  s << "  " << within_between_line(m.jaccard_test) << "\n";
   averages_text(s, "Reeb-graph similarity SIM (Hilaga 2001; 1 = identical):", m.reeb_avg, m.environments);
+  s << "  " << within_between_line(m.reeb_test) << "\n";
   return s.str();
 }
 

@@ -245,9 +245,14 @@ std::string report_html(const Comparison& c, const ExperimentData& data, const s
   replace_all(page, "{{CROSS_TABLE}}", cross_table_html(c.cross));
   replace_all(page, "{{CROSS_LANES_TABLE}}", c.cross_lanes ? cross_lanes_html(*c.cross_lanes) : "");
   replace_all(page, "{{VOXEL_COUNTS}}", voxel_counts_html(c.morphology));
-  replace_all(page, "{{AGREEMENT}}", averages_html(c.morphology.agreement_avg, c.environments, " %"));
-  replace_all(page, "{{JACCARD}}", averages_html(c.morphology.jaccard_avg, c.environments, ""));
-  replace_all(page, "{{REEB}}", averages_html(c.morphology.reeb_avg, c.environments, ""));
+  auto with_test = [](const std::string& table, const WithinBetweenTest& t) {
+    return table + "<p><small>" + esc(within_between_line(t)) + "</small></p>";
+  };
+  replace_all(page, "{{AGREEMENT}}",
+              with_test(averages_html(c.morphology.agreement_avg, c.environments, " %"), c.morphology.agreement_test));
+  replace_all(page, "{{JACCARD}}",
+              with_test(averages_html(c.morphology.jaccard_avg, c.environments, ""), c.morphology.jaccard_test));
+  replace_all(page, "{{REEB}}", with_test(averages_html(c.morphology.reeb_avg, c.environments, ""), c.morphology.reeb_test));
   replace_all(page, "{{RUN_LIST}}", run_list_html(c, data));
   replace_all(page, "{{FIGURES}}", figures_html(report_figures(c)));
   replace_all(page, "{{DATA}}", json);
