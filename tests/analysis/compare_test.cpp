@@ -126,6 +126,9 @@ TEST(Compare, LanesAddTheLanesTableWhenAnEnvironmentHasLanes) {
   ASSERT_NE(first, std::string::npos);
   EXPECT_NE(text.find("Cross-evaluation", first + 1), std::string::npos) << text;
   EXPECT_NE(text.find("the mean of 4 lanes"), std::string::npos) << text;
+  EXPECT_NE(text.find("\nThe same on 4 held-out lanes (gravel; no leg was selected on them):\nCross-evaluation"),
+            std::string::npos)
+      << text;
   // Without lanes, and in an experiment without an environment that has lanes: one table.
   EXPECT_TRUE(to_json(compare(data, lookup, 1))["cross_lanes"].is_null());
   const fs::path plain = fs::temp_directory_path() / "tarsus_analysis_compare_lanes_plain";

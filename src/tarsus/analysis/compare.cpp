@@ -214,7 +214,10 @@ std::string to_text(const Comparison& c) {
   }
   if (!c.baselines.empty()) s << "\n" << baseline_table_text(c.baselines);
   s << "\n" << to_text(c.cross);
-  if (c.cross_lanes) s << "\n" << to_text(*c.cross_lanes);
+  if (c.cross_lanes)
+    s << "\nThe same on " << lane_count(*c.cross_lanes) << " held-out lanes (" << lane_environments(*c.cross_lanes)
+      << "; no leg was selected on them):\n"
+      << to_text(*c.cross_lanes);
   s << "\n" << to_text(c.morphology);
   return s.str();
 }

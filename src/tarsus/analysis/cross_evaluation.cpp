@@ -81,6 +81,19 @@ void check_lanes_option(int lanes) {
                                         std::to_string(kMaxLanes) + "] (0 or 1: as evolved)");
 }
 
+std::string lane_environments(const CrossTable& t) {
+  std::string envs;
+  for (std::size_t e = 0; e < t.lanes.size() && e < t.environments.size(); ++e)
+    if (t.lanes[e] > 1) envs += (envs.empty() ? "" : ", ") + t.environments[e];
+  return envs;
+}
+
+int lane_count(const CrossTable& t) {
+  int n = 1;
+  for (const int l : t.lanes) n = std::max(n, l);
+  return n;
+}
+
 CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
                           int lanes) {
   check_lanes_option(lanes);

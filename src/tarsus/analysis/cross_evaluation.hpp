@@ -61,6 +61,10 @@ struct CrossTable {
 // lanes: 0 or 1 as evolved; 2 … kMaxLanes as above (InputError "--lanes" otherwise, from
 // check_lanes_option).
 void check_lanes_option(int lanes);
+// The environments whose column was re-evaluated on lanes ("gravel"; comma-separated) and
+// how many lanes (1 when none was).
+std::string lane_environments(const CrossTable& t);
+int lane_count(const CrossTable& t);
 CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
                           int lanes = 0);
 

@@ -76,13 +76,8 @@ std::string cross_table_html(const CrossTable& t) {
 // The lanes table (compare --lanes) under its own heading: which environments and why.
 std::string cross_lanes_html(const CrossTable& t) {
   std::ostringstream s;
-  std::string envs;
-  int n = 1;
-  for (std::size_t e = 0; e < t.lanes.size(); ++e)
-    if (t.lanes[e] > 1) {
-      envs += (envs.empty() ? "" : ", ") + t.environments[e];
-      n = t.lanes[e];
-    }
+  const std::string envs = lane_environments(t);
+  const int n = lane_count(t);
   s << "<h3>The same on " << n << " lanes (" << esc(envs) << ")</h3><p>A " << esc(envs)
     << " stride is one chaotic sample, and the legs evolved there were selected on that one stride. Here every leg, "
        "the diagonal's too, is evaluated on "
