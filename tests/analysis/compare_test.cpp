@@ -93,7 +93,8 @@ TEST(Compare, CurvesConvergenceAndTests) {
   char ratio[32];
   std::snprintf(ratio, sizeof ratio, "(×%.3g)", a.final_best.mean / a.best[0].mean);
   EXPECT_NE(line.find(ratio), std::string::npos) << line;
-  EXPECT_NE(text.find("  " + line + "\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  " + start_to_final_line(a, 12) + "\n"), std::string::npos) << text;
+  EXPECT_EQ(start_to_final_line(a, 12).rfind(a.env + std::string(12 - a.env.size(), ' ') + "  generation 0", 0), 0u);
   EXPECT_DOUBLE_EQ(j["fitness"][0]["start"]["best"]["mean"].get<double>(), a.best[0].mean);
   EXPECT_EQ(j["fitness"][0]["start"]["generation"], 0);
   EXPECT_TRUE(start_to_final_line(FitnessCurves{}).empty());

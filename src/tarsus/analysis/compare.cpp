@@ -103,7 +103,7 @@ Comparison compare(const ExperimentData& data, const ObjectiveLookup& lookup, in
   return c;
 }
 
-std::string start_to_final_line(const FitnessCurves& c) {
+std::string start_to_final_line(const FitnessCurves& c, int env_width) {
   if (c.generation.empty()) return {};
   auto part = [](const char* name, const MeanSe& a, const MeanSe& b) {
     std::string s = std::string(name) + " " + format_mean_se(a.mean, a.se) + " → " + format_mean_se(b.mean, b.se);
@@ -114,7 +114,9 @@ std::string start_to_final_line(const FitnessCurves& c) {
     }
     return s;
   };
-  return c.env + "  generation " + std::to_string(c.generation.front()) + " → final: " +
+  std::string env = c.env;
+  if (static_cast<int>(env.size()) < env_width) env.resize(static_cast<std::size_t>(env_width), ' ');
+  return env + "  generation " + std::to_string(c.generation.front()) + " → final: " +
          part("best", c.best.front(), c.final_best) + ", " + part("mean", c.mean.front(), c.final_mean) + ", " +
          part("worst", c.worst.front(), c.final_worst);
 }
@@ -203,7 +205,7 @@ std::string to_text(const Comparison& c) {
     if (const std::string note = unfinished_note(x); !note.empty()) s << "  (" << note << ")\n";
   s << "From the first generation to the final one (mean ± se over repeats; ×: final ÷ first)\n";
   for (const auto& x : c.curves)
-    if (const std::string line = start_to_final_line(x); !line.empty()) s << "  " << line << "\n";
+    if (const std::string line = start_to_final_line(x, 12); !line.empty()) s << "  " << line << "\n";
   if (!c.tests.empty()) {
     s << "Mann-Whitney U between environments (final fitness, two-sided; * p < 0.05)\n";
     for (const auto& t : c.tests) {

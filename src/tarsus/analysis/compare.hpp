@@ -41,8 +41,9 @@ struct FitnessCurves {
 
 std::vector<FitnessCurves> fitness_curves(const ExperimentData& data, double tolerance_fraction = 0.01);
 // "soil  generation 0 → final: best 1.19 ± 0.23 → 0.325 ± 0.022 (×0.27), mean …, worst …"
-// (claim 1 of the study: fitness improves); empty without a stored generation.
-std::string start_to_final_line(const FitnessCurves& c);
+// (claim 1 of the study: fitness improves); empty without a stored generation. The name
+// is padded to env_width (compare's text lines them up under its table).
+std::string start_to_final_line(const FitnessCurves& c, int env_width = 0);
 // "soil: 2 unfinished, their last stored generation taken as final: soil r0 at 3/15, …";
 // empty when every repeat of the environment is finished (compare's text, the report).
 std::string unfinished_note(const FitnessCurves& c);
