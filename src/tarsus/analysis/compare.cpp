@@ -182,7 +182,7 @@ nlohmann::json to_json(const Comparison& c) {
           {"fitness", curves},
           {"final_fitness_tests", tests},
           {"cross", to_json(c.cross)},
-          {"cross_lanes", c.cross_lanes ? to_json(*c.cross_lanes) : nlohmann::json(nullptr)},
+          {"cross_lanes", to_json(c.cross_lanes)},
           {"morphology", to_json(c.morphology)}};
 }
 

@@ -240,6 +240,8 @@ nlohmann::json to_json(const CrossTable& t) {
           {"fitness_note", "minimised; rejected legs are +inf (null), left out of mean/se, ranked worst in the test"}};
 }
 
+nlohmann::json to_json(const std::optional<CrossTable>& t) { return t ? to_json(*t) : nlohmann::json(nullptr); }
+
 std::string to_text(const CrossTable& t) {
   std::ostringstream s;
   s << "Cross-evaluation: mean fitness ± standard error of each repeat's best leg (lower is better)\n"

@@ -72,6 +72,8 @@ CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& loo
 std::string config_with_lanes(const std::string& config_toml, int n, const std::string& source);
 
 nlohmann::json to_json(const CrossTable& t);
+// compare --lanes's second table: null when there is none.
+nlohmann::json to_json(const std::optional<CrossTable>& t);
 std::string to_text(const CrossTable& t);
 
 // FNV-1a 64-bit of a text, as 16 hex digits (the configuration key of the cache).

@@ -47,22 +47,16 @@ Morphology analyse_morphology(const ExperimentData& data, const MorphologyOption
     m.meshes.push_back(std::move(mesh));
     grids.push_back(std::move(g));
   }
-  for (const auto& e : m.environments) {
-    std::vector<double> counts;
+  std::vector<std::vector<double>> counts(m.environments.size());  // per environment
+  for (std::size_t e = 0; e < m.environments.size(); ++e) {
     for (std::size_t i = 0; i < n; ++i)
-      if (m.env_of[i] == e) counts.push_back(m.voxel_counts[i]);
-    m.voxel_count_by_env.push_back(mean_se(counts));
+      if (m.env_of[i] == m.environments[e]) counts[e].push_back(m.voxel_counts[i]);
+    m.voxel_count_by_env.push_back(mean_se(counts[e]));
   }
   for (std::size_t a = 0; a < m.environments.size(); ++a)
-    for (std::size_t b = a + 1; b < m.environments.size(); ++b) {
-      std::vector<double> x, y;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (m.env_of[i] == m.environments[a]) x.push_back(m.voxel_counts[i]);
-        if (m.env_of[i] == m.environments[b]) y.push_back(m.voxel_counts[i]);
-      }
-      if (!x.empty() && !y.empty())
-        m.voxel_count_tests.push_back({m.environments[a], m.environments[b], mann_whitney_u(x, y)});
-    }
+    for (std::size_t b = a + 1; b < m.environments.size(); ++b)
+      if (!counts[a].empty() && !counts[b].empty())
+        m.voxel_count_tests.push_back({m.environments[a], m.environments[b], mann_whitney_u(counts[a], counts[b])});
   m.agreement_percent.assign(n, std::vector<double>(n, 100.0));
   m.jaccard.assign(n, std::vector<double>(n, 1.0));
   m.reeb.assign(n, std::vector<double>(n, 1.0));

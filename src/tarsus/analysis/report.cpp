@@ -221,7 +221,7 @@ nlohmann::json report_data(const Comparison& c, const ExperimentData& data) {
   for (const auto& x : c.curves) curves.push_back(to_json(x));
   return {{"tarsus_version", kVersion}, {"environments", c.environments}, {"fitness", curves},
           {"cross", to_json(c.cross)},
-          {"cross_lanes", c.cross_lanes ? to_json(*c.cross_lanes) : nlohmann::json(nullptr)},
+          {"cross_lanes", to_json(c.cross_lanes)},
           {"morphology", to_json(c.morphology)}, {"legs", legs}};
 }
 
