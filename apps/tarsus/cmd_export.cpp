@@ -36,7 +36,7 @@ void run_export(const ExportOptions& o) {
     throw InputError(o.run_dir, "", "is not a run directory (no experiment.sqlite)");
   if (o.stl && o.obj) throw InputError("--obj", "", "give either --stl or --obj, not both");
   const std::string format = o.obj ? "obj" : "stl";
-  run::ExperimentStore store(dir.store_path().string(), false);
+  run::ExperimentStore store(dir.store_path().string(), run::Database::ReadOnly{});
   // Validate everything before writing anything.
   struct Job {
     run::RunKey key;

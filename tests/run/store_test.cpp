@@ -92,6 +92,29 @@ TEST(Store, WritesAndReloadsAGeneration) {
   EXPECT_EQ(s.run_status(key).value(), "running");
 }
 
+// The analysis commands read a store while the experiment writes it: a read-only
+// connection sees each generation the writer commits, and cannot write itself.
+TEST(Store, ReadOnlyConnectionReadsBesideTheWriterAndWritesNothing) {
+  const std::string path = temp_db("readonly");
+  const RunKey key{"soil", 0};
+  std::vector<evo::Individual> gen0 = {make(0, 3.0, true), make(1, 1.5, true), make(2, 2.0, true)};
+  ExperimentStore writer(path);
+  writer.begin_run(key, 42, 2);
+  writer.write_generation(key, 0, gen0, {}, gen0, evo::compute_stats(gen0, 0), 0.5);
+  ExperimentStore reader(path, Database::ReadOnly{});
+  EXPECT_EQ(reader.last_generation(key).value(), 0);
+  EXPECT_EQ(reader.load_population(key, 0).size(), 3u);
+  std::vector<evo::Individual> gen1 = {make(3, 1.0, true), make(4, 1.2, true), make(5, 0, false)};
+  for (auto& i : gen1) i.generation = 1;
+  writer.write_generation(key, 1, gen1, {}, gen1, evo::compute_stats(gen1, 1), 0.5);
+  EXPECT_EQ(reader.last_generation(key).value(), 1);
+  EXPECT_EQ(reader.load_population(key, 1)[0].birth, 3);
+  EXPECT_THROW(reader.set_meta("x", "y"), std::runtime_error);
+  EXPECT_THROW(reader.finish_run(key), std::runtime_error);
+  EXPECT_FALSE(writer.meta("x").has_value());
+  EXPECT_EQ(writer.run_status(key).value(), "running");
+}
+
 TEST(Store, FailedTransactionLeavesNothing) {
   const std::string path = temp_db("atomic");
   ExperimentStore s(path);

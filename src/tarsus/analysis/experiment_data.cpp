@@ -39,7 +39,7 @@ ExperimentData load_experiment(const std::vector<std::string>& run_dirs) {
     const run::RunDirectory dir{run_dirs[d]};
     if (!dir.has_store())
       throw InputError(run_dirs[d], "", "is not a run directory (no experiment.sqlite)");
-    run::ExperimentStore store(dir.store_path().string(), false);
+    run::ExperimentStore store(dir.store_path().string(), run::Database::ReadOnly{});
     std::string config;
     if (std::filesystem::exists(dir.config_path())) config = read_text_file(dir.config_path().string());
     else config = store.meta("config_toml").value_or("");

@@ -75,6 +75,8 @@ ExperimentStore::ExperimentStore(const std::string& path, bool create) : db_(pat
   if (!meta("store_schema")) set_meta("store_schema", std::to_string(kStoreSchemaVersion));
 }
 
+ExperimentStore::ExperimentStore(const std::string& path, Database::ReadOnly ro) : db_(path, ro) {}
+
 void ExperimentStore::set_meta(const std::string& key, const std::string& value) {
   db_.prepare("INSERT INTO meta(key, value) VALUES(?, ?) ON CONFLICT(key) DO UPDATE SET value = excluded.value")
       .bind(1, key)

@@ -35,6 +35,10 @@ struct StoredIndividual {
 class ExperimentStore {
  public:
   explicit ExperimentStore(const std::string& path, bool create = true);
+  // An existing store, opened to read only: nothing is written (no schema, no pragma), so
+  // the analysis commands can read a store beside the experiment that is writing it, or
+  // from a copy they may not write. Writing through it throws.
+  ExperimentStore(const std::string& path, Database::ReadOnly);
 
   void set_meta(const std::string& key, const std::string& value);
   std::optional<std::string> meta(const std::string& key);
