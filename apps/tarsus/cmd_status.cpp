@@ -43,6 +43,9 @@ nlohmann::json to_json(const run::ExperimentProgress& p) {
                     {"pending", e.pending},
                     {"planned", e.planned},
                     {"wall_per_evaluation_s", optional_json(e.wall_per_evaluation_s)},
+                    {"wall_per_evaluation_from", !e.wall_per_evaluation_s ? nlohmann::json(nullptr)
+                                                 : e.provisional ? nlohmann::json("pending")
+                                                                 : nlohmann::json("generations")},
                     {"remaining_run_time_s", optional_json(e.remaining_s)}});
   return {{"kind", p.experiment ? "experiment" : "evolve"},
           {"runs", runs},

@@ -10,6 +10,7 @@
 #include "tarsus/core/rng.hpp"
 #include "tarsus/genome/genome_json.hpp"
 #include "tarsus/genome/genome.hpp"
+#include "tarsus/run/record_json.hpp"
 #include "run_dir_util.hpp"
 
 namespace tarsus::run {
@@ -54,9 +55,16 @@ void store_generation(ExperimentStore& s, const RunKey& k, int g, double wall_s)
   s.write_generation(k, g, b, std::vector<bool>(3, false), b, evo::compute_stats(b, g), wall_s);
 }
 
-void store_pending(ExperimentStore& s, const RunKey& k, int g, int n) {
-  for (const auto& i : batch(g, 100 + 3 * g))
-    if (n-- > 0) s.write_pending(k, g, genome_to_json(i.genome, -1), i.record);
+// Stores n evaluations of generation g before the generation, each taking eval_s seconds
+// (0: untimed, as in stores written before pending evaluations kept their times).
+void store_pending(ExperimentStore& s, const RunKey& k, int g, int n, double eval_s = 0.0) {
+  for (auto i : batch(g, 100 + 3 * g))
+    if (n-- > 0) {
+      i.record.time_shape_s = 0.1 * eval_s;
+      i.record.time_fea_s = 0.2 * eval_s;
+      i.record.time_sim_s = 0.7 * eval_s;
+      s.write_pending(k, g, genome_to_json(i.genome, -1), i.record);
+    }
 }
 
 // Every run is listed in the experiment's order, with its state, generation and stored
@@ -112,10 +120,10 @@ TEST(Status, ReportsEachRunAndEstimatesTheTimeLeft) {
   const std::string text = to_text(p, "RUN");
   EXPECT_NE(text.find("gravel r1        waiting"), std::string::npos) << text;
   EXPECT_NE(text.find("soil r1          started  0/2         3+1/9"), std::string::npos) << text;
-  EXPECT_NE(text.find("no estimate before its first generation"), std::string::npos) << text;
+  EXPECT_NE(text.find("no estimate before its first evaluation"), std::string::npos) << text;
   EXPECT_NE(text.find("15 of 36 evaluations"), std::string::npos) << text;
   EXPECT_DOUBLE_EQ(p.remaining_measured_s, 10.0 / 2);  // soil r1's 10 s, 2 runs at a time
-  EXPECT_NE(text.find("more than ~5s (environments without a stored generation not counted)"),
+  EXPECT_NE(text.find("more than ~5s (environments without a stored evaluation not counted)"),
             std::string::npos) << text;
 
   {
@@ -130,6 +138,90 @@ TEST(Status, ReportsEachRunAndEstimatesTheTimeLeft) {
   ASSERT_TRUE(p.remaining_s);
   EXPECT_DOUBLE_EQ(*p.remaining_s, (10.0 + 150.0) / 2);
   EXPECT_NE(to_text(p, "RUN").find("~1m20s left at 2 runs at a time"), std::string::npos) << to_text(p, "RUN");
+}
+
+// Before an environment's first generation is stored, its time per evaluation is the
+// mean time of the evaluations it has stored so far, marked as provisional.
+TEST(Status, PendingEvaluationsEstimateAnEnvironmentBeforeItsFirstGeneration) {
+  const RunConfig c = small_config();
+  const RunDirectory dir = fresh_dir("provisional", c);
+  {
+    ExperimentStore s(dir.store_path().string());
+    s.set_meta("kind", "experiment");
+    for (int r = 0; r < 2; ++r) {
+      s.begin_run({"soil", r}, 1, 2);
+      for (int g = 0; g <= 2; ++g) store_generation(s, {"soil", r}, g, 3.0);
+      s.finish_run({"soil", r});
+    }
+    s.begin_run({"gravel", 0}, 1, 2);
+    store_pending(s, {"gravel", 0}, 0, 1, 40.0);
+    s.begin_run({"gravel", 1}, 2, 2);
+    store_pending(s, {"gravel", 1}, 0, 2, 55.0);
+  }
+  const ExperimentProgress p = experiment_progress(dir, "RUN_DIR", 8);
+  ASSERT_EQ(p.environments.size(), 2u);
+  EXPECT_FALSE(p.environments[0].provisional);
+  const EnvironmentProgress& g = p.environments[1];
+  ASSERT_TRUE(g.wall_per_evaluation_s);
+  EXPECT_NEAR(*g.wall_per_evaluation_s, (40.0 + 2 * 55.0) / 3, 1e-9);
+  EXPECT_TRUE(g.provisional);
+  EXPECT_EQ(g.provisional_from, 3);
+  ASSERT_TRUE(g.remaining_s);
+  EXPECT_NEAR(*g.remaining_s, (8 + 7) * 50.0, 1e-9);  // r0: 9 − 1 left, r1: 9 − 2
+  ASSERT_TRUE(p.remaining_s);
+  EXPECT_NEAR(*p.remaining_s, 750.0 / 2, 1e-9);
+  const std::string text = to_text(p, "RUN");
+  EXPECT_NE(text.find("gravel           3/18              50.0 s*"), std::string::npos) << text;
+  EXPECT_NE(text.find("* gravel: the mean of its 3 evaluations stored so far, no generation of it stored yet"),
+            std::string::npos) << text;
+
+  // With 8 threads for its 4 runs, a run has 2 evaluations in flight: each costs it half.
+  RunConfig wide = c;
+  wide.threads = 8;
+  const RunDirectory dir8 = fresh_dir("provisional8", wide);
+  std::filesystem::copy_file(dir.store_path(), dir8.store_path(),
+                             std::filesystem::copy_options::overwrite_existing);
+  const ExperimentProgress p8 = experiment_progress(dir8, "RUN_DIR", 8);
+  EXPECT_EQ(p8.runs_at_once, 4);
+  ASSERT_TRUE(p8.environments[1].wall_per_evaluation_s);
+  EXPECT_NEAR(*p8.environments[1].wall_per_evaluation_s, 25.0, 1e-9);
+}
+
+// A store written before pending evaluations kept their times: opened read-write it
+// gains the columns (the old rows untimed), and status reads it either way.
+TEST(Status, AStoreWithoutPendingTimesIsReadAndUpgraded) {
+  const RunConfig c = small_config();
+  const RunDirectory dir = fresh_dir("oldpending", c);
+  const auto b = batch(0, 100);
+  {
+    ExperimentStore s(dir.store_path().string());
+    s.begin_run({"soil", 0}, 1, 2);
+    s.db().exec(  // the table as it was
+        "DROP TABLE pending;"
+        "CREATE TABLE pending(env TEXT NOT NULL, repeat INTEGER NOT NULL, generation INTEGER NOT NULL, "
+        "genome TEXT NOT NULL, record TEXT NOT NULL, PRIMARY KEY(env, repeat, generation, genome));");
+    s.db().prepare("INSERT INTO pending VALUES('soil', 0, 0, ?, ?)")
+        .bind(1, genome_to_json(b[0].genome, -1)).bind(2, record_to_json(b[0].record)).run();
+  }
+  const auto read_only = experiment_progress(dir, "RUN_DIR", 8);
+  EXPECT_EQ(read_only.environments[0].pending, 1);
+  EXPECT_FALSE(read_only.environments[0].wall_per_evaluation_s);
+  {
+    ExperimentStore s(dir.store_path().string());
+    const auto old = s.load_pending({"soil", 0}, 0);
+    ASSERT_EQ(old.size(), 1u);
+    EXPECT_EQ(old[0].second.fitness, b[0].record.fitness);
+    EXPECT_EQ(old[0].second.time_sim_s, 0.0);
+    ExperimentStore again(dir.store_path().string());  // the columns are added once
+    store_pending(again, {"soil", 0}, 0, 2, 10.0);  // b[0] again, now timed, and b[1]
+    const auto timed = again.load_pending({"soil", 0}, 0);
+    ASSERT_EQ(timed.size(), 2u);
+    for (const auto& [genome, record] : timed) EXPECT_NEAR(record.time_sim_s, 7.0, 1e-12);
+  }
+  const auto p = experiment_progress(dir, "RUN_DIR", 8);
+  ASSERT_TRUE(p.environments[0].wall_per_evaluation_s);
+  EXPECT_FALSE(p.experiment);  // one soil run: an evolve run, its 2 threads 2 evaluations at once
+  EXPECT_NEAR(*p.environments[0].wall_per_evaluation_s, 10.0 / 2, 1e-9);
 }
 
 // A finished experiment is complete, with nothing left; an evolve run lists its one run.

@@ -114,9 +114,32 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
     wall[k.env] += r.wall_s;
     p.runs.push_back(r);
   }
-  // Time per evaluation in each environment, from its stored generations.
-  for (auto& [name, e] : envs)
-    if (e.evaluations > 0 && wall[name] > 0.0) e.wall_per_evaluation_s = wall[name] / e.evaluations;
+  if (cores <= 0) cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = config.threads > 0 ? config.threads : cores;
+  p.runs_at_once = p.experiment ? std::max(1, std::min(threads, static_cast<int>(p.runs.size()))) : 1;
+  // Evaluations of one run in flight at once (run/experiment.cpp).
+  const int per_run = std::max(1, threads / p.runs_at_once);
+  // Time per evaluation in each environment, from its stored generations; before the
+  // first one, from the times of its pending evaluations (NULL in older stores).
+  const bool pending_times = [&] {
+    Statement s = db.prepare("SELECT 1 FROM pragma_table_info('pending') WHERE name = 'time_sim_s'");
+    return s.step();
+  }();
+  for (auto& [name, e] : envs) {
+    if (e.evaluations > 0 && wall[name] > 0.0) {
+      e.wall_per_evaluation_s = wall[name] / e.evaluations;
+    } else if (e.pending > 0 && pending_times) {
+      Statement s = db.prepare(
+          "SELECT count(*), avg(time_shape_s + time_fea_s + time_sim_s) FROM pending "
+          "WHERE env = ? AND time_sim_s IS NOT NULL");
+      s.bind(1, name);
+      if (s.step() && s.column_int(0) > 0 && !s.column_is_null(1) && s.column_double(1) > 0.0) {
+        e.wall_per_evaluation_s = s.column_double(1) / per_run;
+        e.provisional = true;
+        e.provisional_from = static_cast<int>(s.column_int(0));
+      }
+    }
+  }
   bool known = true;
   double left = 0.0;
   for (RunProgress& r : p.runs) {
@@ -139,9 +162,6 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
     p.pending += e.pending;
     p.planned += e.planned;
   }
-  if (cores <= 0) cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int threads = config.threads > 0 ? config.threads : cores;
-  p.runs_at_once = p.experiment ? std::max(1, std::min(threads, static_cast<int>(p.runs.size()))) : 1;
   p.remaining_measured_s = left / p.runs_at_once;
   if (known) p.remaining_s = p.remaining_measured_s;
   p.seconds_since_last_write = store_age_s(dir);
@@ -178,14 +198,22 @@ std::string to_text(const ExperimentProgress& p, const std::string& dir_label) {
   std::snprintf(buf, sizeof buf, "  %-16s %-17s %-15s %s\n", "environment", "evaluations",
                 "per evaluation", "left (run time)");
   o << buf;
+  std::string footnote;
   for (const EnvironmentProgress& e : p.environments) {
     std::string ev = std::to_string(e.evaluations + e.pending) + "/" + std::to_string(e.planned);
-    char per[32] = "-";
+    std::string per = "-";
     if (e.wall_per_evaluation_s) {
+      char v[32];
       if (*e.wall_per_evaluation_s < 60.0)
-        std::snprintf(per, sizeof per, "%.1f s", *e.wall_per_evaluation_s);
+        std::snprintf(v, sizeof v, "%.1f s", *e.wall_per_evaluation_s);
       else
-        std::snprintf(per, sizeof per, "%s", format_duration(*e.wall_per_evaluation_s).c_str());
+        std::snprintf(v, sizeof v, "%s", format_duration(*e.wall_per_evaluation_s).c_str());
+      per = v;
+      if (e.provisional) {
+        per += "*";
+        footnote += "  * " + e.env + ": the mean of its " + std::to_string(e.provisional_from) +
+                    " evaluations stored so far, no generation of it stored yet\n";
+      }
     }
     std::string left;
     if (e.evaluations + e.pending >= e.planned && e.remaining_s && *e.remaining_s == 0.0)
@@ -193,11 +221,12 @@ std::string to_text(const ExperimentProgress& p, const std::string& dir_label) {
     else if (e.remaining_s)
       left = "~" + format_duration(*e.remaining_s);
     else
-      left = "no estimate before its first generation";
-    std::snprintf(buf, sizeof buf, "  %-16s %-17s %-15s %s\n", e.env.c_str(), ev.c_str(), per,
+      left = "no estimate before its first evaluation";
+    std::snprintf(buf, sizeof buf, "  %-16s %-17s %-15s %s\n", e.env.c_str(), ev.c_str(), per.c_str(),
                   left.c_str());
     o << buf;
   }
+  o << footnote;
   const int done = p.evaluations + p.pending;
   std::snprintf(buf, sizeof buf, "%d of %d evaluations (%.0f %%)", done, p.planned,
                 p.planned > 0 ? 100.0 * done / p.planned : 0.0);
@@ -208,7 +237,7 @@ std::string to_text(const ExperimentProgress& p, const std::string& dir_label) {
       o << " at " << p.runs_at_once << " runs at a time";
   } else {
     o << "; time left: more than ~" << format_duration(p.remaining_measured_s)
-      << " (environments without a stored generation not counted)";
+      << " (environments without a stored evaluation not counted)";
   }
   o << "\n";
   return o.str();

@@ -7,8 +7,11 @@
 // The estimate: per environment, the wall time of its stored generations divided by the
 // individuals they hold (the time one more evaluation costs a run there, at the
 // experiment's own concurrency); each run's remaining individuals times that; the
-// experiment's remaining time is their sum divided by the runs it drives at once. An
-// environment with no stored generation has no estimate yet.
+// experiment's remaining time is their sum divided by the runs it drives at once. Before
+// an environment's first stored generation its time per evaluation is the mean time of
+// the evaluations stored so far (their shape + FEA + stride times) divided by the
+// evaluations a run has in flight at once (threads / runs at once, at least 1), marked
+// as provisional; with none of those either it has no estimate yet.
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,7 +39,10 @@ struct RunProgress {
 struct EnvironmentProgress {
   std::string env;
   int runs = 0, evaluations = 0, pending = 0, planned = 0;
-  std::optional<double> wall_per_evaluation_s;  // none before its first stored generation
+  std::optional<double> wall_per_evaluation_s;  // none before its first stored evaluation
+  // From its pending evaluations' own times: no generation of it is stored yet.
+  bool provisional = false;
+  int provisional_from = 0;                     // the evaluations that mean is over
   std::optional<double> remaining_s;            // sum over its runs (run time, not wall time)
 };
 

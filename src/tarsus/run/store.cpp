@@ -39,8 +39,23 @@ CREATE TABLE IF NOT EXISTS generations(
 CREATE TABLE IF NOT EXISTS pending(
   env TEXT NOT NULL, repeat INTEGER NOT NULL, generation INTEGER NOT NULL,
   genome TEXT NOT NULL, record TEXT NOT NULL,
+  time_shape_s REAL, time_fea_s REAL, time_sim_s REAL,
   PRIMARY KEY(env, repeat, generation, genome));
 )sql";
+
+// Columns added after stores were first written, for opening an older store read-write:
+// table, column, type.
+struct AddedColumn {
+  const char *table, *column, *type;
+};
+constexpr AddedColumn kAddedColumns[] = {
+    {"pending", "time_shape_s", "REAL"}, {"pending", "time_fea_s", "REAL"}, {"pending", "time_sim_s", "REAL"}};
+
+bool has_column(Database& db, const std::string& table, const std::string& column) {
+  Statement s = db.prepare("SELECT 1 FROM pragma_table_info(?) WHERE name = ?");
+  s.bind(1, table).bind(2, column);
+  return s.step();
+}
 
 const char* kIndividualColumns =
     "birth, generation, idx, parent_a, parent_b, operators, genome, fitness, record, from_cache, "
@@ -72,6 +87,22 @@ ExperimentStore::ExperimentStore(const std::string& path, bool create) : db_(pat
   db_.exec("PRAGMA journal_mode=WAL");
   db_.exec("PRAGMA synchronous=NORMAL");
   db_.exec(kSchema);
+  // Under the write lock, so that two connections opening an old store at once do not
+  // both add a column.
+  bool missing = false;
+  for (const auto& c : kAddedColumns) missing = missing || !has_column(db_, c.table, c.column);
+  if (missing) {
+    db_.exec("BEGIN IMMEDIATE");
+    try {
+      for (const auto& c : kAddedColumns)
+        if (!has_column(db_, c.table, c.column))
+          db_.exec(std::string("ALTER TABLE ") + c.table + " ADD COLUMN " + c.column + " " + c.type);
+      db_.exec("COMMIT");
+    } catch (...) {
+      db_.exec("ROLLBACK");
+      throw;
+    }
+  }
   if (!meta("store_schema")) set_meta("store_schema", std::to_string(kStoreSchemaVersion));
 }
 
@@ -184,18 +215,28 @@ void ExperimentStore::write_generation(const RunKey& run, int generation,
 void ExperimentStore::write_pending(const RunKey& run, int generation, const std::string& genome_json,
                                     const EvaluationRecord& record) {
   Statement s = db_.prepare(
-      "INSERT OR REPLACE INTO pending(env, repeat, generation, genome, record) VALUES(?,?,?,?,?)");
+      "INSERT OR REPLACE INTO pending(env, repeat, generation, genome, record, time_shape_s, "
+      "time_fea_s, time_sim_s) VALUES(?,?,?,?,?,?,?,?)");
   s.bind(1, run.env).bind(2, run.repeat).bind(3, generation).bind(4, genome_json)
-      .bind(5, record_to_json(record)).run();
+      .bind(5, record_to_json(record)).bind(6, record.time_shape_s).bind(7, record.time_fea_s)
+      .bind(8, record.time_sim_s).run();
 }
 
 std::vector<std::pair<std::string, EvaluationRecord>> ExperimentStore::load_pending(const RunKey& run,
                                                                                     int generation) {
   Statement s = db_.prepare(
-      "SELECT genome, record FROM pending WHERE env = ? AND repeat = ? AND generation = ? ORDER BY genome");
+      "SELECT genome, record, time_shape_s, time_fea_s, time_sim_s FROM pending "
+      "WHERE env = ? AND repeat = ? AND generation = ? ORDER BY genome");
   s.bind(1, run.env).bind(2, run.repeat).bind(3, generation);
   std::vector<std::pair<std::string, EvaluationRecord>> out;
-  while (s.step()) out.emplace_back(s.column_text(0), record_from_json(s.column_text(1)));
+  while (s.step()) {
+    EvaluationRecord r = record_from_json(s.column_text(1));
+    // NULL in stores written before the columns existed: the time is then unknown (0).
+    r.time_shape_s = s.column_optional_double(2).value_or(0.0);
+    r.time_fea_s = s.column_optional_double(3).value_or(0.0);
+    r.time_sim_s = s.column_optional_double(4).value_or(0.0);
+    out.emplace_back(s.column_text(0), std::move(r));
+  }
   return out;
 }
 
