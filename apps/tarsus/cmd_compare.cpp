@@ -43,7 +43,8 @@ void setup_compare(CLI::App& app) {
     std::vector<analysis::BaselineSet> sets;
     for (const auto& f : o->baselines) sets.push_back(analysis::read_baseline_file(f));
     const auto data = analysis::load_experiment(o->run_dirs);
-    auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads, {}, o->lanes);
+    auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads, {}, o->lanes,
+                               progress_line);
     c.baselines = analysis::compare_with_baselines(data, sets);
     print(o->json ? analysis::to_json(c).dump(2) + "\n" : analysis::to_text(c));
   });

@@ -36,7 +36,8 @@ void setup_cross(CLI::App& app) {
   sub->add_flag("--json", o->json, "Print the table as one JSON object");
   sub->callback([o] {
     const auto data = analysis::load_experiment(o->run_dirs);
-    const auto table = analysis::cross_evaluate(data, analysis::builtin_objective_lookup(), o->threads, o->lanes);
+    const auto table = analysis::cross_evaluate(data, analysis::builtin_objective_lookup(), o->threads,
+                                               o->lanes, progress_line);
     print(o->json ? analysis::to_json(table).dump(2) + "\n" : analysis::to_text(table));
   });
 }

@@ -29,6 +29,8 @@ void setup_all(CLI::App& app) {
 
 void print(const std::string& text) { std::cout << text; }
 
+void progress_line(const std::string& line) { std::cerr << line << std::endl; }
+
 std::optional<std::vector<double>> parse_number_list(const std::string& text) {
   if (text.empty() || text.back() == ',') return std::nullopt;
   std::vector<double> out;

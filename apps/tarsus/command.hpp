@@ -20,6 +20,8 @@ void setup_all(CLI::App& app);
 
 // Prints text to stdout; used for human output so tests can capture it.
 void print(const std::string& text);
+// Prints one line of progress to stderr (the long analyses: cross, compare, report).
+void progress_line(const std::string& line);
 
 // Splits a flag value like "0,20,5" into finite numbers; std::nullopt when an item is empty
 // or not a whole finite number, or the text ends in a comma. Callers check count and range

@@ -75,6 +75,34 @@ TEST_F(Fixture, TableValuesTestsAndCache) {
   EXPECT_NE(text.find("p="), std::string::npos);
 }
 
+// Each evaluation is in the store by the time its progress line is printed, so a stopped
+// cross-evaluation keeps every finished one; a line per environment, then one per leg.
+TEST_F(Fixture, EachEvaluationIsStoredAsItFinishesWithAProgressLine) {
+  const ExperimentData data = load_experiment({dir.string()});
+  std::vector<std::string> lines;
+  std::vector<long long> stored;
+  tarsus::run::Database db((dir / "experiment.sqlite").string(), tarsus::run::Database::ReadOnly{});
+  const CrossTable t = cross_evaluate(data, lookup, 2, 0, [&](const std::string& line) {
+    lines.push_back(line);
+    if (line.find(" to evaluate in ") != std::string::npos) return;
+    auto s = db.prepare("SELECT COUNT(*) FROM cross_evaluations");
+    stored.push_back(s.step() ? s.column_int(0) : -1);
+  });
+  ASSERT_EQ(t.evaluated, 8);
+  ASSERT_EQ(lines.size(), 2u + 8u);
+  EXPECT_EQ(lines[0], "cross: 4 legs to evaluate in a") << lines[0];
+  EXPECT_EQ(lines[5], "cross: 4 legs to evaluate in b") << lines[5];
+  EXPECT_EQ(stored, (std::vector<long long>{1, 2, 3, 4, 5, 6, 7, 8}));
+  EXPECT_NE(lines[1].find("cross: b r"), std::string::npos) << lines[1];  // b's legs in a
+  EXPECT_NE(lines[1].find(" in a: "), std::string::npos) << lines[1];
+  EXPECT_NE(lines[4].find("[4/4, "), std::string::npos) << lines[4];
+  // A rerun finds them all: no evaluation, no line.
+  lines.clear();
+  EXPECT_EQ(cross_evaluate(load_experiment({dir.string()}), lookup, 1, 0,
+                           [&](const std::string& l) { lines.push_back(l); }).cached, 8);
+  EXPECT_TRUE(lines.empty());
+}
+
 TEST_F(Fixture, RejectedLegsRankWorst) {
   const ExperimentData data = load_experiment({dir.string()});
   const CrossTable t = cross_evaluate(data, lookup, 1);

@@ -69,9 +69,9 @@ struct Comparison {
 };
 
 // lanes: 0 or 1, the as-evolved table only; 2 … kMaxLanes, also cross_lanes (InputError
-// "--lanes" out of range, before any evaluation).
+// "--lanes" out of range, before any evaluation). progress: the cross-evaluations' lines.
 Comparison compare(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
-                   const MorphologyOptions& opt = {}, int lanes = 0);
+                   const MorphologyOptions& opt = {}, int lanes = 0, const CrossProgressFn& progress = {});
 
 nlohmann::json to_json(const FitnessCurves& c);
 nlohmann::json to_json(const Comparison& c);

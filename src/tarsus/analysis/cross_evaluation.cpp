@@ -1,6 +1,7 @@
 #include "tarsus/analysis/cross_evaluation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include "tarsus/evo/selection.hpp"
 #include "tarsus/genome/genome_json.hpp"
 #include "tarsus/run/evaluator.hpp"
+#include "tarsus/run/progress.hpp"
 #include "tarsus/run/record_json.hpp"
 #include "tarsus/run/store.hpp"
 
@@ -95,7 +97,7 @@ int lane_count(const CrossTable& t) {
 }
 
 CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
-                          int lanes) {
+                          int lanes, const CrossProgressFn& progress) {
   check_lanes_option(lanes);
   CrossTable t;
   t.environments = data.environments;
@@ -167,11 +169,17 @@ CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& loo
       ctx.individual = 0;
       batch.push_back({&r.best.genome, ctx});
     }
-    const auto records = evaluator.evaluate(batch);
-    for (std::size_t b = 0; b < todo.size(); ++b) {
+    const std::string where = t.environments[e] +
+                              (t.lanes[e] > 1 ? " (" + std::to_string(t.lanes[e]) + " lanes)" : "");
+    if (progress)
+      progress("cross: " + std::to_string(todo.size()) + (todo.size() == 1 ? " leg" : " legs") +
+               " to evaluate in " + where);
+    const auto start = std::chrono::steady_clock::now();
+    std::size_t done = 0;
+    // Stored as each one finishes (one call at a time, from the thread that computed it).
+    const run::RecordDoneFn store_record = [&](std::size_t b, const EvaluationRecord& rec) {
       const std::size_t i = todo[b];
       const RepeatData& r = data.repeats[i];
-      const EvaluationRecord& rec = records[b];
       const bool ok = evo::is_valid(rec);
       fitness[i][e] = ok ? rec.fitness : kInf;
       store_of(r).db().prepare(
@@ -182,7 +190,17 @@ CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& loo
           .bind(8, rec.reject_kind).bind(9, ok ? rec.fitness : kInf).bind(10, run::record_to_json(rec))
           .run();
       ++t.evaluated;
-    }
+      ++done;
+      if (progress) {
+        char f[64];
+        if (ok) std::snprintf(f, sizeof f, "%.6g", rec.fitness);
+        else std::snprintf(f, sizeof f, "rejected (%s)", rec.reject_kind.c_str());
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        progress("cross: " + r.env + " r" + std::to_string(r.repeat) + " in " + where + ": " + f + "  [" +
+                 std::to_string(done) + "/" + std::to_string(todo.size()) + ", " + run::format_duration(s) + "]");
+      }
+    };
+    evaluator.evaluate(batch, store_record);
   }
 
   t.cells.assign(ne, std::vector<CrossCell>(ne));

@@ -65,8 +65,13 @@ void check_lanes_option(int lanes);
 // how many lanes (1 when none was).
 std::string lane_environments(const CrossTable& t);
 int lane_count(const CrossTable& t);
+// One line of progress (no newline): a line per environment with legs to evaluate, and
+// one per evaluation as it finishes, with its fitness, the count and the time so far.
+using CrossProgressFn = std::function<void(const std::string& line)>;
+// Each evaluation is stored in the cache as it finishes, so a stopped cross-evaluation
+// keeps every finished one and a rerun evaluates only the rest.
 CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
-                          int lanes = 0);
+                          int lanes = 0, const CrossProgressFn& progress = {});
 
 // The configuration text with [env] lanes = n.
 std::string config_with_lanes(const std::string& config_toml, int n, const std::string& source);
