@@ -37,6 +37,7 @@ void run_export(const ExportOptions& o) {
   if (o.stl && o.obj) throw InputError("--obj", "", "give either --stl or --obj, not both");
   const std::string format = o.obj ? "obj" : "stl";
   run::ExperimentStore store(dir.store_path().string(), run::Database::ReadOnly{});
+  const run::ReadSnapshot snapshot(store.db());
   // Validate everything before writing anything.
   struct Job {
     run::RunKey key;

@@ -75,24 +75,28 @@ TEST_F(Fixture, TableValuesTestsAndCache) {
   EXPECT_NE(text.find("p="), std::string::npos);
 }
 
-// Each evaluation is in the store by the time its progress line is printed, so a stopped
-// cross-evaluation keeps every finished one; a line per environment, then one per leg.
+// Each evaluation is stored, and its progress line printed, as soon as it finishes, not
+// when its environment's batch is done: a stopped cross-evaluation keeps every finished
+// one, and a rerun evaluates only the rest. A line per environment, then one per leg.
 TEST_F(Fixture, EachEvaluationIsStoredAsItFinishesWithAProgressLine) {
   const ExperimentData data = load_experiment({dir.string()});
   std::vector<std::string> lines;
   std::vector<long long> stored;
+  std::vector<int> calls_then;
   tarsus::run::Database db((dir / "experiment.sqlite").string(), tarsus::run::Database::ReadOnly{});
-  const CrossTable t = cross_evaluate(data, lookup, 2, 0, [&](const std::string& line) {
+  const CrossTable t = cross_evaluate(data, lookup, 1, 0, [&](const std::string& line) {
     lines.push_back(line);
     if (line.find(" to evaluate in ") != std::string::npos) return;
     auto s = db.prepare("SELECT COUNT(*) FROM cross_evaluations");
     stored.push_back(s.step() ? s.column_int(0) : -1);
+    calls_then.push_back(calls);
   });
   ASSERT_EQ(t.evaluated, 8);
   ASSERT_EQ(lines.size(), 2u + 8u);
   EXPECT_EQ(lines[0], "cross: 4 legs to evaluate in a") << lines[0];
   EXPECT_EQ(lines[5], "cross: 4 legs to evaluate in b") << lines[5];
   EXPECT_EQ(stored, (std::vector<long long>{1, 2, 3, 4, 5, 6, 7, 8}));
+  EXPECT_EQ(calls_then, (std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8}));  // one thread: in turn
   EXPECT_NE(lines[1].find("cross: b r"), std::string::npos) << lines[1];  // b's legs in a
   EXPECT_NE(lines[1].find(" in a: "), std::string::npos) << lines[1];
   EXPECT_NE(lines[4].find("[4/4, "), std::string::npos) << lines[4];
@@ -101,6 +105,27 @@ TEST_F(Fixture, EachEvaluationIsStoredAsItFinishesWithAProgressLine) {
   EXPECT_EQ(cross_evaluate(load_experiment({dir.string()}), lookup, 1, 0,
                            [&](const std::string& l) { lines.push_back(l); }).cached, 8);
   EXPECT_TRUE(lines.empty());
+}
+
+// Stopped after its third evaluation (the callback throws, as a kill would end it), the
+// cross-evaluation has stored those three; the rerun evaluates the other five.
+TEST_F(Fixture, AStoppedCrossEvaluationKeepsItsFinishedEvaluations) {
+  int legs = 0;
+  EXPECT_THROW(cross_evaluate(load_experiment({dir.string()}), lookup, 1, 0,
+                              [&](const std::string& line) {
+                                if (line.find(" to evaluate in ") == std::string::npos && ++legs == 3)
+                                  throw std::runtime_error("stopped");
+                              }),
+               std::runtime_error);
+  {
+    tarsus::run::Database db((dir / "experiment.sqlite").string(), tarsus::run::Database::ReadOnly{});
+    auto s = db.prepare("SELECT COUNT(*) FROM cross_evaluations");
+    ASSERT_TRUE(s.step());
+    EXPECT_EQ(s.column_int(0), 3);
+  }
+  const CrossTable t = cross_evaluate(load_experiment({dir.string()}), lookup, 1);
+  EXPECT_EQ(t.cached, 3);
+  EXPECT_EQ(t.evaluated, 5);
 }
 
 TEST_F(Fixture, RejectedLegsRankWorst) {

@@ -33,6 +33,8 @@ TEST(StatusCli, AnEvolveRunAndAnExperiment) {
   EXPECT_EQ(p["runs"][2]["evaluations"], 12);
   EXPECT_EQ(p["planned"], 36);
   EXPECT_EQ(p["remaining_s"], 0.0);
+  ASSERT_TRUE(p["environments"][0]["wall_per_evaluation_s"].is_number());
+  EXPECT_EQ(p["environments"][0]["wall_per_evaluation_from"], "generations");
   EXPECT_TRUE(p["seconds_since_last_write"].is_number());
 }
 

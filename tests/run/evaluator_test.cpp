@@ -70,6 +70,24 @@ TEST(Evaluator, SameResultsWhateverTheThreadCount) {
   EXPECT_TRUE(two.evaluate({}).empty());
 }
 
+// A failing on_done (the caller could not store a record) fails the batch: it is
+// rethrown, and the workers start no more evaluations, whose results would be thrown away.
+TEST(Evaluator, AFailingOnDoneStopsTheBatch) {
+  const auto g = genomes(40, 4);
+  std::atomic<int> calls{0};
+  Evaluator two([&] { return std::make_unique<testing::CurveObjective>(&calls); }, 2);
+  int done = 0;
+  EXPECT_THROW(two.evaluate(requests(g),
+                            [&](std::size_t, const EvaluationRecord&) {
+                              if (++done == 1) throw std::runtime_error("cannot store");
+                            }),
+               std::runtime_error);
+  EXPECT_EQ(done, 1);
+  EXPECT_LE(calls.load(), 3);  // the failed one, the one beside it, and at most one more
+  // The evaluator is still usable.
+  EXPECT_EQ(two.evaluate(requests(g)).size(), g.size());
+}
+
 // Each worker gets its own instance, and an instance is only ever used by one thread.
 class ThreadCheckingObjective : public Objective {
  public:

@@ -40,6 +40,7 @@ ExperimentData load_experiment(const std::vector<std::string>& run_dirs) {
     if (!dir.has_store())
       throw InputError(run_dirs[d], "", "is not a run directory (no experiment.sqlite)");
     run::ExperimentStore store(dir.store_path().string(), run::Database::ReadOnly{});
+    const run::ReadSnapshot snapshot(store.db());  // a generation committed meanwhile is not half read
     std::string config;
     if (std::filesystem::exists(dir.config_path())) config = read_text_file(dir.config_path().string());
     else config = store.meta("config_toml").value_or("");

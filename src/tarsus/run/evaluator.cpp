@@ -77,6 +77,7 @@ void Evaluator::worker(std::size_t w) {
           if (!done_error_) (*on_done_)(i, (*out_)[i]);
         } catch (...) {
           done_error_ = std::current_exception();
+          next_.store(batch.size());  // start nothing more: the batch fails
         }
       }
     }

@@ -36,6 +36,8 @@ void Database::open(int flags, const char* purpose) {
 
 Database::~Database() { sqlite3_close(db_); }
 
+bool Database::read_only() const { return sqlite3_db_readonly(db_, "main") == 1; }
+
 void Database::exec(const std::string& sql) {
   // SQLITE_BUSY can come back at once, without the busy handler, when waiting could
   // deadlock: e.g. two connections converting a new file to WAL together (a reader opening
@@ -148,6 +150,15 @@ Transaction::~Transaction() {
 void Transaction::commit() {
   db_.exec("COMMIT");
   done_ = true;
+}
+
+ReadSnapshot::ReadSnapshot(Database& db) : db_(db) { db_.exec("BEGIN"); }
+
+ReadSnapshot::~ReadSnapshot() {
+  try {
+    db_.exec("COMMIT");
+  } catch (...) {
+  }
 }
 
 }  // namespace tarsus::run

@@ -27,6 +27,8 @@ class Database {
   void exec(const std::string& sql);
   Statement prepare(const std::string& sql);
   sqlite3* handle() { return db_; }
+  // True when the connection cannot write (opened ReadOnly, or a file it may not write).
+  bool read_only() const;
   const std::string& path() const { return path_; }
 
  private:
@@ -81,6 +83,20 @@ class Transaction {
  private:
   Database& db_;
   bool done_ = false;
+};
+
+// A read transaction: every query inside it sees the store as one snapshot, though a
+// run commits generations beside it (WAL). For the readers (status, the analysis), so a
+// generation stored between two of their queries is not half seen.
+class ReadSnapshot {
+ public:
+  explicit ReadSnapshot(Database& db);
+  ~ReadSnapshot();  // ends it
+  ReadSnapshot(const ReadSnapshot&) = delete;
+  ReadSnapshot& operator=(const ReadSnapshot&) = delete;
+
+ private:
+  Database& db_;
 };
 
 }  // namespace tarsus::run

@@ -43,6 +43,7 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
     throw InputError(flag, dir.root.string(), "is not a run directory (no experiment.sqlite)");
   const RunConfig config = load_run_config(dir, flag);
   Database db(dir.store_path().string(), Database::ReadOnly{});
+  const ReadSnapshot snapshot(db);  // pending rows and their generation counted once
 
   // The runs the store has begun, with their targets and states.
   struct Begun {
@@ -130,8 +131,8 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
       e.wall_per_evaluation_s = wall[name] / e.evaluations;
     } else if (e.pending > 0 && pending_times) {
       Statement s = db.prepare(
-          "SELECT count(*), avg(time_shape_s + time_fea_s + time_sim_s) FROM pending "
-          "WHERE env = ? AND time_sim_s IS NOT NULL");
+          "SELECT count(time_shape_s + time_fea_s + time_sim_s), avg(time_shape_s + time_fea_s + "
+          "time_sim_s) FROM pending WHERE env = ?");
       s.bind(1, name);
       if (s.step() && s.column_int(0) > 0 && !s.column_is_null(1) && s.column_double(1) > 0.0) {
         e.wall_per_evaluation_s = s.column_double(1) / per_run;

@@ -88,20 +88,16 @@ ExperimentStore::ExperimentStore(const std::string& path, bool create) : db_(pat
   db_.exec("PRAGMA synchronous=NORMAL");
   db_.exec(kSchema);
   // Under the write lock, so that two connections opening an old store at once do not
-  // both add a column.
+  // both add a column. A store file this process may not write keeps its old table:
+  // only a run writes pending rows, and a run must be able to write.
   bool missing = false;
   for (const auto& c : kAddedColumns) missing = missing || !has_column(db_, c.table, c.column);
-  if (missing) {
-    db_.exec("BEGIN IMMEDIATE");
-    try {
-      for (const auto& c : kAddedColumns)
-        if (!has_column(db_, c.table, c.column))
-          db_.exec(std::string("ALTER TABLE ") + c.table + " ADD COLUMN " + c.column + " " + c.type);
-      db_.exec("COMMIT");
-    } catch (...) {
-      db_.exec("ROLLBACK");
-      throw;
-    }
+  if (missing && !db_.read_only()) {
+    Transaction tx(db_);
+    for (const auto& c : kAddedColumns)
+      if (!has_column(db_, c.table, c.column))
+        db_.exec(std::string("ALTER TABLE ") + c.table + " ADD COLUMN " + c.column + " " + c.type);
+    tx.commit();
   }
   if (!meta("store_schema")) set_meta("store_schema", std::to_string(kStoreSchemaVersion));
 }
