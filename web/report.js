@@ -15,7 +15,8 @@
       const box = document.createElement('div');
       box.className = 'plot';
       const n = c.repeat_convergence_generation.length;
-      box.innerHTML = '<h4>' + c.env + ' (' + n + (n === 1 ? ' repeat' : ' repeats') + '; converged at generation ' +
+      box.innerHTML = '<h4>' + c.env + ' (' + n + (n === 1 ? ' repeat' : ' repeats') + '; ' +
+        (c.still_improving ? 'still improving at generation ' : 'converged at generation ') +
         c.convergence_generation + ')</h4>';
       host.appendChild(box);
       const cols = [c.generation];

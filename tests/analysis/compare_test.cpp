@@ -42,6 +42,28 @@ TEST(Compare, SaysWhichRepeatsAreUnfinished) {
   EXPECT_EQ(to_text(c).find("unfinished"), std::string::npos);
 }
 
+// A curve that moved by more than the tolerance into its last generation has not
+// converged: its convergence generation is the last one, and the label says so.
+TEST(Compare, ACurveStillMovingAtTheEndIsMarkedStillImproving) {
+  FitnessCurves c;
+  c.env = "gravel";
+  c.generation = {0, 1, 2, 3};
+  c.convergence_generation = 3;
+  EXPECT_TRUE(still_improving(c));
+  EXPECT_EQ(convergence_label(c), "3 (still improving)");
+  c.convergence_generation = 2;
+  EXPECT_FALSE(still_improving(c));
+  EXPECT_EQ(convergence_label(c), "2");
+  c.generation = {0};  // one generation: nothing to converge from
+  c.convergence_generation = 0;
+  EXPECT_FALSE(still_improving(c));
+  // From a real series: the curve's last step is 20 %, the one before 0.5 %.
+  const std::vector<double> series = {3.0, 1.0, 0.995, 0.8};
+  c.generation = {0, 1, 2, 3};
+  c.convergence_generation = c.generation[convergence_index(series)];
+  EXPECT_TRUE(still_improving(c));
+}
+
 TEST(Compare, CurvesConvergenceAndTests) {
   const fs::path dir = fs::temp_directory_path() / "tarsus_analysis_compare";
   toy::write_toy_run(dir, {"a", "b"}, 4, 5);
@@ -62,6 +84,7 @@ TEST(Compare, CurvesConvergenceAndTests) {
     for (const auto& b : c.best) mb.push_back(b.mean);
     EXPECT_EQ(c.convergence_generation, c.generation[convergence_index(mb)]);
     EXPECT_EQ(c.repeat_convergence.size(), 4u);
+    EXPECT_EQ(still_improving(c), c.convergence_generation == c.generation.back());
   }
   const auto tests = final_fitness_tests(data);
   ASSERT_EQ(tests.size(), 3u);  // best, mean, worst for the one pair (a, b)
@@ -76,6 +99,7 @@ TEST(Compare, CurvesConvergenceAndTests) {
   const Comparison c = compare(data, lookup, 1);
   const auto j = to_json(c);
   EXPECT_EQ(j["fitness"].size(), 2u);
+  EXPECT_EQ(j["fitness"][0]["still_improving"], still_improving(c.curves[0]));
   EXPECT_EQ(j["final_fitness_tests"].size(), 3u);
   EXPECT_EQ(j["cross"]["cells"].size(), 4u);
   EXPECT_TRUE(j["morphology"].contains("reeb"));

@@ -149,6 +149,7 @@ nlohmann::json to_json(const FitnessCurves& c) {
           {"mean", series(c.mean)},
           {"worst", series(c.worst)},
           {"convergence_generation", c.convergence_generation},
+          {"still_improving", still_improving(c)},
           {"repeat_convergence_generation", c.repeat_convergence},
           {"unfinished", [&] {
              nlohmann::json u = nlohmann::json::array();
@@ -178,12 +179,20 @@ nlohmann::json to_json(const Comparison& c) {
   for (const auto& b : c.baselines) baselines.push_back(to_json(b));
   return {{"environments", c.environments},
           {"baselines", baselines},
-          {"convergence_definition", "first generation after which the mean best fitness stays within 1% of its final value"},
+          {"convergence_definition", "first generation after which the mean best fitness stays within 1% of its final value; still_improving: that is the last generation, so the curve had not converged"},
           {"fitness", curves},
           {"final_fitness_tests", tests},
           {"cross", to_json(c.cross)},
           {"cross_lanes", to_json(c.cross_lanes)},
           {"morphology", to_json(c.morphology)}};
+}
+
+bool still_improving(const FitnessCurves& c) {
+  return c.generation.size() > 1 && c.convergence_generation == c.generation.back();
+}
+
+std::string convergence_label(const FitnessCurves& c) {
+  return std::to_string(c.convergence_generation) + (still_improving(c) ? " (still improving)" : "");
 }
 
 std::string to_text(const Comparison& c) {
@@ -194,11 +203,11 @@ std::string to_text(const Comparison& c) {
                 "worst", "converged at gen (mean best within 1%)");
   s << buf;
   for (const auto& x : c.curves) {
-    std::snprintf(buf, sizeof buf, "  %-12s %-8d %-20s %-20s %-20s %d\n", x.env.c_str(),
+    std::snprintf(buf, sizeof buf, "  %-12s %-8d %-20s %-20s %-20s %s\n", x.env.c_str(),
                   static_cast<int>(x.repeat_convergence.size()),
                   format_mean_se(x.final_best.mean, x.final_best.se).c_str(),
                   format_mean_se(x.final_mean.mean, x.final_mean.se).c_str(),
-                  format_mean_se(x.final_worst.mean, x.final_worst.se).c_str(), x.convergence_generation);
+                  format_mean_se(x.final_worst.mean, x.final_worst.se).c_str(), convergence_label(x).c_str());
     s << buf;
   }
   for (const auto& x : c.curves)

@@ -44,6 +44,11 @@ std::vector<FitnessCurves> fitness_curves(const ExperimentData& data, double tol
 // (claim 1 of the study: fitness improves); empty without a stored generation. The name
 // is padded to env_width (compare's text lines them up under its table).
 std::string start_to_final_line(const FitnessCurves& c, int env_width = 0);
+// True when the mean best curve was still moving by more than the tolerance into its last
+// generation: its "convergence generation" is then the last one, which means it had not
+// converged. convergence_label: the generation, with "(still improving)" in that case.
+bool still_improving(const FitnessCurves& c);
+std::string convergence_label(const FitnessCurves& c);
 // "soil: 2 unfinished, their last stored generation taken as final: soil r0 at 3/15, …";
 // empty when every repeat of the environment is finished (compare's text, the report).
 std::string unfinished_note(const FitnessCurves& c);

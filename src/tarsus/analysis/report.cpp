@@ -111,7 +111,7 @@ std::string fitness_table_html(const Comparison& c) {
     s << "<tr><th>" << esc(x.env) << "</th><td>" << x.repeat_convergence.size() << "</td><td>"
       << esc(format_mean_se(x.final_best.mean, x.final_best.se)) << "</td><td>"
       << esc(format_mean_se(x.final_mean.mean, x.final_mean.se)) << "</td><td>"
-      << esc(format_mean_se(x.final_worst.mean, x.final_worst.se)) << "</td><td>" << x.convergence_generation
+      << esc(format_mean_se(x.final_worst.mean, x.final_worst.se)) << "</td><td>" << esc(convergence_label(x))
       << "</td><td><small>";
     for (std::size_t k = 0; k < x.repeat_convergence.size(); ++k) s << (k ? ", " : "") << x.repeat_convergence[k];
     s << "</small></td></tr>";
