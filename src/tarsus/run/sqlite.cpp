@@ -38,6 +38,12 @@ Database::~Database() { sqlite3_close(db_); }
 
 bool Database::read_only() const { return sqlite3_db_readonly(db_, "main") == 1; }
 
+bool Database::has_column(const std::string& table, const std::string& column) {
+  Statement s = prepare("SELECT 1 FROM pragma_table_info(?) WHERE name = ?");
+  s.bind(1, table).bind(2, column);
+  return s.step();
+}
+
 void Database::exec(const std::string& sql) {
   // SQLITE_BUSY can come back at once, without the busy handler, when waiting could
   // deadlock: e.g. two connections converting a new file to WAL together (a reader opening

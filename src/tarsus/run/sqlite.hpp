@@ -29,6 +29,8 @@ class Database {
   sqlite3* handle() { return db_; }
   // True when the connection cannot write (opened ReadOnly, or a file it may not write).
   bool read_only() const;
+  // Whether the table has the column (older stores lack columns added since).
+  bool has_column(const std::string& table, const std::string& column);
   const std::string& path() const { return path_; }
 
  private:

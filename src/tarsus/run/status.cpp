@@ -122,10 +122,7 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
   const int per_run = std::max(1, threads / p.runs_at_once);
   // Time per evaluation in each environment, from its stored generations; before the
   // first one, from the times of its pending evaluations (NULL in older stores).
-  const bool pending_times = [&] {
-    Statement s = db.prepare("SELECT 1 FROM pragma_table_info('pending') WHERE name = 'time_sim_s'");
-    return s.step();
-  }();
+  const bool pending_times = db.has_column("pending", "time_sim_s");
   for (auto& [name, e] : envs) {
     if (e.evaluations > 0 && wall[name] > 0.0) {
       e.wall_per_evaluation_s = wall[name] / e.evaluations;

@@ -51,12 +51,6 @@ struct AddedColumn {
 constexpr AddedColumn kAddedColumns[] = {
     {"pending", "time_shape_s", "REAL"}, {"pending", "time_fea_s", "REAL"}, {"pending", "time_sim_s", "REAL"}};
 
-bool has_column(Database& db, const std::string& table, const std::string& column) {
-  Statement s = db.prepare("SELECT 1 FROM pragma_table_info(?) WHERE name = ?");
-  s.bind(1, table).bind(2, column);
-  return s.step();
-}
-
 const char* kIndividualColumns =
     "birth, generation, idx, parent_a, parent_b, operators, genome, fitness, record, from_cache, "
     "time_shape_s, time_fea_s, time_sim_s";
@@ -91,11 +85,11 @@ ExperimentStore::ExperimentStore(const std::string& path, bool create) : db_(pat
   // both add a column. A store file this process may not write keeps its old table:
   // only a run writes pending rows, and a run must be able to write.
   bool missing = false;
-  for (const auto& c : kAddedColumns) missing = missing || !has_column(db_, c.table, c.column);
+  for (const auto& c : kAddedColumns) missing = missing || !db_.has_column(c.table, c.column);
   if (missing && !db_.read_only()) {
     Transaction tx(db_);
     for (const auto& c : kAddedColumns)
-      if (!has_column(db_, c.table, c.column))
+      if (!db_.has_column(c.table, c.column))
         db_.exec(std::string("ALTER TABLE ") + c.table + " ADD COLUMN " + c.column + " " + c.type);
     tx.commit();
   }
