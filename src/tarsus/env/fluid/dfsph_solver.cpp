@@ -63,6 +63,7 @@ inline int within_support(double xi, double yi, double zi, const double* x, cons
 void CellGrid::init(const Vec3& lo, const Vec3& hi, double cell_m) {
   lo_ = lo;
   inv_cell_ = 1.0 / cell_m;
+  cell_m_ = cell_m;
   nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) * inv_cell_)));
   ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) * inv_cell_)));
   nz_ = std::max(1, static_cast<int>(std::ceil((hi.z() - lo.z()) * inv_cell_)));
@@ -405,14 +406,29 @@ void DfsphSolver::find_neighbours() {
   int truncated = 0;
   const std::int64_t na = static_cast<std::int64_t>(active_.size());
   const std::uint8_t* awake = awake_.data();
-#pragma omp parallel for schedule(static) num_threads(core::omp_team_size()) reduction(+ : truncated)
+  // A row, or its first or last cell, whose nearest face is at least the support away
+  // holds no neighbour and is not scanned: ~¼ fewer candidates, the same list. The bound
+  // is conservative: each face distance is shortened by 1e-9 H (a point's cell comes from a
+  // rounded product) and the threshold is H²(1 + 1e-9), so a point skipped would have
+  // failed r² < H² too. Only faces between two cells are used, which hold also for the
+  // edge cells' clamped points.
+  const double eps = 1e-9 * kernel_.h, h2_skip = h2 * (1.0 + 1e-9);
+  const int nbmax = max_boundary_;
+#pragma omp parallel num_threads(core::omp_team_size()) reduction(+ : truncated)
+  {
+  Candidates cand;
+  std::vector<double> bw(sz(nbmax));  // W of each boundary neighbour, for the density
+#pragma omp for schedule(static)
   for (std::int64_t a = 0; a < na; ++a) {
-    Candidates cand;
     const std::size_t i = sz(active_[sz(a)]);
     const double xi = px_[i], yi = py_[i], zi = pz_[i];
     int ci, cj, ck;
     fg.cell_coords(xi, yi, zi, ci, cj, ck);
     const int i_lo = std::max(0, ci - 1), i_hi = std::min(fg.nx() - 1, ci + 1);
+    auto gap = [eps](double d) { return std::max(0.0, d - eps); };
+    const double dxl = gap(xi - fg.face_x(ci)), dxh = gap(fg.face_x(ci + 1) - xi);
+    const double dyl = gap(yi - fg.face_y(cj)), dyh = gap(fg.face_y(cj + 1) - yi);
+    const double dzl = gap(zi - fg.face_z(ck)), dzh = gap(fg.face_z(ck + 1) - zi);
     const std::size_t fbase = i * max_fluid_, bbase = i * max_boundary_;
     int nf = 0, nb = 0;
     bool over = false;
@@ -421,7 +437,13 @@ void DfsphSolver::find_neighbours() {
     double gx = 0, gy = 0, gz = 0, s2 = 0;
     for (int k = std::max(0, ck - 1); k <= std::min(fg.nz() - 1, ck + 1); ++k)
       for (int j = std::max(0, cj - 1); j <= std::min(fg.ny() - 1, cj + 1); ++j) {
-        const int c0 = fg.index(i_lo, j, k), c1 = fg.index(i_hi, j, k) + 1;
+        const double ez = k < ck ? dzl : (k > ck ? dzh : 0.0);
+        const double ey = j < cj ? dyl : (j > cj ? dyh : 0.0);
+        const double eyz2 = ey * ey + ez * ez;
+        if (eyz2 >= h2_skip) continue;
+        const int r_lo = (ci > i_lo && dxl * dxl + eyz2 >= h2_skip) ? ci : i_lo;
+        const int r_hi = (ci < i_hi && dxh * dxh + eyz2 >= h2_skip) ? ci : i_hi;
+        const int c0 = fg.index(r_lo, j, k), c1 = fg.index(r_hi, j, k) + 1;
         const std::int32_t row_end = fg.cell_start(c1);
         for (std::int32_t s0 = fg.cell_start(c0); s0 < row_end; s0 += kChunk) {
           // Candidates within the support, kept in order without a branch per candidate
@@ -456,7 +478,7 @@ void DfsphSolver::find_neighbours() {
             s2 += awake[q] ? ax * ax + ay * ay + az * az : 0.0;
           }
         }
-        const int b0 = bg.index(i_lo, j, k), b1 = bg.index(i_hi, j, k) + 1;
+        const int b0 = bg.index(r_lo, j, k), b1 = bg.index(r_hi, j, k) + 1;
         const std::int32_t brow_end = bg.cell_start(b1);
         for (std::int32_t s0 = bg.cell_start(b0); s0 < brow_end; s0 += kChunk) {
           const int m = within_support(xi, yi, zi, sbx_.data(), sby_.data(), sbz_.data(), s0,
@@ -472,6 +494,7 @@ void DfsphSolver::find_neighbours() {
             nb_gx_[bbase + sz(nb)] = static_cast<float>(g * cand.dx[c]);
             nb_gy_[bbase + sz(nb)] = static_cast<float>(g * cand.dy[c]);
             nb_gz_[bbase + sz(nb)] = static_cast<float>(g * cand.dz[c]);
+            bw[sz(nb)] = cand.w[c];
             ++nb;
           }
         }
@@ -480,8 +503,7 @@ void DfsphSolver::find_neighbours() {
     std::uint8_t touches = 0;
     for (int k = 0; k < nb; ++k) {
       const std::size_t q = sz(nb_idx_[bbase + sz(k)]);
-      const double dx = xi - bx_[q], dy = yi - by_[q], dz = zi - bz_[q];
-      d += bvol_[q] * kernel_.W(std::sqrt(std::min(h2, dx * dx + dy * dy + dz * dz)));
+      d += bvol_[q] * bw[sz(k)];
       gx += bvol_[q] * nb_gx_[bbase + sz(k)];
       gy += bvol_[q] * nb_gy_[bbase + sz(k)];
       gz += bvol_[q] * nb_gz_[bbase + sz(k)];
@@ -495,6 +517,7 @@ void DfsphSolver::find_neighbours() {
     nf_count_[i] = nf;
     nb_count_[i] = nb;
     truncated += over ? 1 : 0;
+  }
   }
   stats_.truncated_neighbours = truncated;
 }

@@ -68,6 +68,12 @@ class CellGrid {
   int ny() const { return ny_; }
   int nz() const { return nz_; }
   int index(int i, int j, int k) const { return (k * ny_ + j) * nx_ + i; }
+  // The lower faces of cell column i, row j and layer k (lo + i·cell …). A point of a cell
+  // other than the last lies below its upper face, of one other than the first above its
+  // lower face (up to rounding); the edge cells also hold the points clamped into them.
+  double face_x(int i) const { return lo_.x() + i * cell_m_; }
+  double face_y(int j) const { return lo_.y() + j * cell_m_; }
+  double face_z(int k) const { return lo_.z() + k * cell_m_; }
   std::int32_t cell_start(int c) const { return start_[static_cast<std::size_t>(c)]; }
   const std::vector<std::int32_t>& sorted() const { return sorted_; }
   // Reserves for n points (build() then does not allocate up to n).
@@ -75,7 +81,7 @@ class CellGrid {
 
  private:
   Vec3 lo_ = Vec3::Zero();
-  double inv_cell_ = 1.0;
+  double inv_cell_ = 1.0, cell_m_ = 1.0;
   int nx_ = 1, ny_ = 1, nz_ = 1;
   std::vector<std::int32_t> start_;   // (cells + 1)
   std::vector<std::int32_t> cell_;    // (n) cell of each point
