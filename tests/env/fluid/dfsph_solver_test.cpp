@@ -63,7 +63,8 @@ TEST(Akinci, PlaneVolumesAreUniformAndPositive) {
 }
 
 // The neighbour sweep computes the density (fused with the list build): it must equal the
-// brute-force Σ V0 W over all fluid pairs plus Σ V_b W over the wall particles, also for the
+// brute-force Σ V0 W over all fluid pairs plus Σ V_b W over the wall particles, and list
+// every fluid pair within the support, also for the
 // widest kernel a preset may ask for (H = 3 d0, ~113 neighbours: the lists were a fixed 64
 // long and silently dropped the rest).
 TEST(Dfsph, DensityOfTheNeighbourSweepMatchesBruteForce) {
@@ -83,7 +84,18 @@ TEST(Dfsph, DensityOfTheNeighbourSweepMatchesBruteForce) {
     EXPECT_EQ(s.last_stats().truncated_neighbours, 0) << "H = " << support << " d0";
     const CubicSplineKernel w(s.support_m());
     const std::vector<double> vol = akinci_volumes(walls, s.support_m(), p.spacing_m);
+    const double h2 = s.support_m() * s.support_m();
     for (std::size_t i = 0; i < fluid.size(); ++i) {
+      // Every pair with r² < H² is in the list (the sweep skips rows and cells by a bound
+      // on their faces; a pair just inside the support adds almost nothing to ρ, so the
+      // count checks what the density cannot).
+      int within = 0;
+      for (std::size_t q = 0; q < fluid.size(); ++q) {
+        const double dx = fluid[i].x() - fluid[q].x(), dy = fluid[i].y() - fluid[q].y(),
+                     dz = fluid[i].z() - fluid[q].z();
+        within += q != i && dx * dx + dy * dy + dz * dz < h2 ? 1 : 0;
+      }
+      ASSERT_EQ(s.fluid_neighbours(i), within) << "particle " << i << ", H = " << support << " d0";
       double d = 0.0;
       for (const Vec3& q : fluid) d += s.particle_volume_m3() * w.W((fluid[i] - q).norm());
       for (std::size_t b = 0; b < walls.size(); ++b) d += vol[b] * w.W((fluid[i] - walls[b]).norm());
