@@ -120,7 +120,10 @@ TEST(Status, ReportsEachRunAndEstimatesTheTimeLeft) {
   const std::string text = to_text(p, "RUN");
   EXPECT_NE(text.find("gravel r1        waiting"), std::string::npos) << text;
   EXPECT_NE(text.find("soil r1          started  0/2         3+1/9"), std::string::npos) << text;
-  EXPECT_NE(text.find("no estimate before its first evaluation"), std::string::npos) << text;
+  // gravel's two pending evaluations are untimed here (time 0), so no estimate from them
+  EXPECT_NE(text.find("no estimate before its first generation (its evaluations so far carry "
+                      "no times)"),
+            std::string::npos) << text;
   EXPECT_NE(text.find("15 of 36 evaluations"), std::string::npos) << text;
   EXPECT_DOUBLE_EQ(p.remaining_measured_s, 10.0 / 2);  // soil r1's 10 s, 2 runs at a time
   EXPECT_NE(text.find("more than ~5s (environments without a stored evaluation not counted)"),
@@ -206,6 +209,10 @@ TEST(Status, AStoreWithoutPendingTimesIsReadAndUpgraded) {
   const auto read_only = experiment_progress(dir, "RUN_DIR", 8);
   EXPECT_EQ(read_only.environments[0].pending, 1);
   EXPECT_FALSE(read_only.environments[0].wall_per_evaluation_s);
+  EXPECT_NE(to_text(read_only, "RUN").find("no estimate before its first generation (its "
+                                           "evaluations so far carry no times)"),
+            std::string::npos)
+      << to_text(read_only, "RUN");
   {
     ExperimentStore s(dir.store_path().string());
     const auto old = s.load_pending({"soil", 0}, 0);
@@ -222,6 +229,26 @@ TEST(Status, AStoreWithoutPendingTimesIsReadAndUpgraded) {
   ASSERT_TRUE(p.environments[0].wall_per_evaluation_s);
   EXPECT_FALSE(p.experiment);  // one soil run: an evolve run, its 2 threads 2 evaluations at once
   EXPECT_NEAR(*p.environments[0].wall_per_evaluation_s, 10.0 / 2, 1e-9);
+}
+
+// An environment with nothing stored has no estimate yet, and the time left is a bound.
+TEST(Status, AnEnvironmentWithNothingStoredHasNoEstimateYet) {
+  const RunConfig c = small_config();
+  const RunDirectory dir = fresh_dir("nothing", c);
+  {
+    ExperimentStore s(dir.store_path().string());
+    s.set_meta("kind", "experiment");
+    s.begin_run({"soil", 0}, 1, 2);
+    store_generation(s, {"soil", 0}, 0, 6.0);
+  }
+  const ExperimentProgress p = experiment_progress(dir, "RUN_DIR", 2);
+  ASSERT_EQ(p.environments.size(), 2u);
+  EXPECT_EQ(p.environments[1].evaluations + p.environments[1].pending, 0);
+  const std::string text = to_text(p, "RUN");
+  EXPECT_NE(text.find("gravel           0/18              -               no estimate before "
+                      "its first evaluation"),
+            std::string::npos) << text;
+  EXPECT_FALSE(p.remaining_s);
 }
 
 // A finished experiment is complete, with nothing left; an evolve run lists its one run.

@@ -218,8 +218,10 @@ std::string to_text(const ExperimentProgress& p, const std::string& dir_label) {
       left = "done";
     else if (e.remaining_s)
       left = "~" + format_duration(*e.remaining_s);
-    else
+    else if (e.evaluations + e.pending == 0)
       left = "no estimate before its first evaluation";
+    else  // pending evaluations written by a build that did not store their times
+      left = "no estimate before its first generation (its evaluations so far carry no times)";
     std::snprintf(buf, sizeof buf, "  %-16s %-17s %-15s %s\n", e.env.c_str(), ev.c_str(), per.c_str(),
                   left.c_str());
     o << buf;
