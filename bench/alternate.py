@@ -27,7 +27,10 @@ def run_once(binary, flt, env):
         capture_output=True, text=True, env=env)
     if out.returncode != 0:
         sys.exit(f"alternate: {binary} exited {out.returncode}: {out.stderr.strip()[-400:]}")
-    data = json.loads(out.stdout)
+    try:
+        data = json.loads(out.stdout)
+    except json.JSONDecodeError:
+        sys.exit(f"alternate: {binary} did not print Google Benchmark JSON")
     runs = [b for b in data.get("benchmarks", []) if b.get("run_type", "iteration") == "iteration"]
     if len(runs) != 1:
         sys.exit(f"alternate: --filter '{flt}' matched {len(runs)} benchmarks in {binary}; "
@@ -56,28 +59,37 @@ def main():
     if a.rounds < 1:
         sys.exit("alternate: --rounds must be at least 1")
     for b in a.binaries:
-        if not os.access(b, os.X_OK):
+        if not (os.path.isfile(b) and os.access(b, os.X_OK)):
             sys.exit(f"alternate: {b} is not an executable file")
     env = dict(os.environ)
     env.setdefault("OMP_NUM_THREADS", "1")
-    results = {b: [] for b in a.binaries}
+    # One slot per argument (the same binary twice is an A/A check); each round runs them
+    # in the opposite order of the last (A B, B A, …), so a drift within a round cancels.
+    n = len(a.binaries)
+    results = [[] for _ in range(n)]
     for r in range(a.rounds):
-        for b in a.binaries:
-            results[b].append(run_once(b, a.filter, env))
-            print(f"round {r + 1}/{a.rounds}: {b} done", file=sys.stderr)
-    keys = sorted(set().union(*[set(v) for runs in results.values() for v in runs]))
-    ref = a.binaries[0]
-    med = {b: {k: statistics.median([v[k] for v in runs if k in v]) for k in keys}
-           for b, runs in results.items()}
-    print(f"{a.filter}: median (min) of {a.rounds} alternated rounds, OMP_NUM_THREADS={env['OMP_NUM_THREADS']}")
+        for i in (range(n) if r % 2 == 0 else reversed(range(n))):
+            path = a.binaries[i] if os.sep in a.binaries[i] else os.path.join(".", a.binaries[i])
+            results[i].append(run_once(path, a.filter, env))
+            print(f"round {r + 1}/{a.rounds}: {a.binaries[i]} done", file=sys.stderr)
+    keys = sorted(set().union(*[set(v) for runs in results for v in runs]))
+
+    def values(i, k):
+        return [v[k] for v in results[i] if k in v]
+
+    med = [{k: statistics.median(values(i, k)) for k in keys if values(i, k)} for i in range(n)]
+    print(f"{a.filter}: median (min) of {a.rounds} alternated rounds, OMP_NUM_THREADS={env['OMP_NUM_THREADS']}"
+          " (cpu_time in the benchmark's time unit)")
     for k in keys:
         print(f"  {k}")
-        for b in a.binaries:
-            vals = [v[k] for v in results[b] if k in v]
+        for i in range(n):
+            if k not in med[i]:
+                print(f"    {'-':>12}  {a.binaries[i]} (no such counter)")
+                continue
             ratio = ""
-            if b != ref and med[ref][k] not in (0.0,):
-                ratio = f"  ×{med[b][k] / med[ref][k]:.3f}"
-            print(f"    {med[b][k]:12.6g} ({min(vals):.6g}){ratio}  {b}")
+            if i > 0 and med[0].get(k):
+                ratio = f"  ×{med[i][k] / med[0][k]:.3f}"
+            print(f"    {med[i][k]:12.6g} ({min(values(i, k)):.6g}){ratio}  {a.binaries[i]}")
 
 
 if __name__ == "__main__":

@@ -126,7 +126,7 @@ TEST(Status, ReportsEachRunAndEstimatesTheTimeLeft) {
             std::string::npos) << text;
   EXPECT_NE(text.find("15 of 36 evaluations"), std::string::npos) << text;
   EXPECT_DOUBLE_EQ(p.remaining_measured_s, 10.0 / 2);  // soil r1's 10 s, 2 runs at a time
-  EXPECT_NE(text.find("more than ~5s (environments without a stored evaluation not counted)"),
+  EXPECT_NE(text.find("more than ~5s (environments without an estimate not counted)"),
             std::string::npos) << text;
 
   {

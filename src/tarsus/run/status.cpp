@@ -220,7 +220,7 @@ std::string to_text(const ExperimentProgress& p, const std::string& dir_label) {
       left = "~" + format_duration(*e.remaining_s);
     else if (e.evaluations + e.pending == 0)
       left = "no estimate before its first evaluation";
-    else  // pending evaluations written by a build that did not store their times
+    else  // evaluations without times (pending rows of an older build, or untimed ones)
       left = "no estimate before its first generation (its evaluations so far carry no times)";
     std::snprintf(buf, sizeof buf, "  %-16s %-17s %-15s %s\n", e.env.c_str(), ev.c_str(), per.c_str(),
                   left.c_str());
@@ -237,7 +237,7 @@ std::string to_text(const ExperimentProgress& p, const std::string& dir_label) {
       o << " at " << p.runs_at_once << " runs at a time";
   } else {
     o << "; time left: more than ~" << format_duration(p.remaining_measured_s)
-      << " (environments without a stored evaluation not counted)";
+      << " (environments without an estimate not counted)";
   }
   o << "\n";
   return o.str();
