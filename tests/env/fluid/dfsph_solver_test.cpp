@@ -104,6 +104,42 @@ TEST(Dfsph, DensityOfTheNeighbourSweepMatchesBruteForce) {
   }
 }
 
+// The same with a body whose particles reach 1.9 cm (almost H) beyond the domain's
+// +x side: those beyond the grid are clamped into its last cells, which the sweep's row
+// skipping must not rely on. All fluid is solved (no window), so every density is fresh.
+TEST(Dfsph, DensityMatchesBruteForceWithABodyBeyondTheGrid) {
+  FluidParams p;
+  p.spacing_m = 0.01;
+  p.support_factor = 2.0;
+  p.active_margin_m = 0.0;
+  const Vec3 lo(0, 0, 0), hi(0.06, 0.05, 0.05);
+  DfsphSolver s(p, lo, Vec3(0.06, 0.05, 0.1));
+  std::vector<Vec3> fluid = fill_block(lo, hi, p.spacing_m);
+  for (std::size_t i = 0; i < fluid.size(); ++i)
+    fluid[i] += 1e-3 * Vec3(std::sin(1.0 * i), std::cos(2.0 * i), std::sin(3.0 * i));
+  std::vector<Vec3> body;
+  for (double y = 0.004; y < 0.05; y += 0.01)
+    for (double z = 0.003; z < 0.05; z += 0.01)
+      for (double x = 0.059; x < 0.08; x += 0.01) body.push_back(Vec3(x, y, z));
+  s.set_fluid(fluid);
+  s.set_body(body);
+  s.set_body_motion(Eigen::Isometry3d::Identity(), Vec3::Zero(), Vec3::Zero());
+  s.step(1e-4);
+  ASSERT_EQ(s.last_stats().truncated_neighbours, 0);
+  const CubicSplineKernel w(s.support_m());
+  const std::vector<double> vol = akinci_volumes(body, s.support_m(), p.spacing_m);
+  int near_body = 0;
+  for (std::size_t i = 0; i < fluid.size(); ++i) {
+    double d = 0.0;
+    for (const Vec3& q : fluid) d += s.particle_volume_m3() * w.W((fluid[i] - q).norm());
+    double from_body = 0.0;
+    for (std::size_t b = 0; b < body.size(); ++b) from_body += vol[b] * w.W((fluid[i] - body[b]).norm());
+    near_body += from_body > 0.0 ? 1 : 0;
+    ASSERT_NEAR(s.density_ratio(i), d + from_body, 1e-9) << "particle " << i;
+  }
+  EXPECT_GE(near_body, 40);  // the two fluid columns nearest the body see it
+}
+
 TEST(Dfsph, EvenDtSplitsWhatRemainsIntoEqualStableSteps) {
   FluidParams p;  // max_dt_s 1 ms; fluid at rest, so stable_dt() = 1 ms
   p.spacing_m = 0.01;
