@@ -39,6 +39,32 @@ TEST(Progress, AResumedRunsFirstLineHasAnEta) {
   EXPECT_NE(out.str().find("eta 1h50m"), std::string::npos) << out.str();
 }
 
+TEST(Progress, AResumedGenerationCountsItsTakenBackEvaluationsAtTheRateOfTheOthers) {
+  // Resumed inside generation 2 with 5 of its 20 evaluations already stored: the other 15
+  // took 15 min, so a generation costs 20 min and 13 are left (the mean generation time
+  // said 15 min × 13).
+  std::ostringstream out;
+  ProgressPrinter p(out, false, "gravel r4");
+  GenerationReport r = report(2, 900.0);
+  r.evaluations = 20;
+  r.resumed_evaluations = 5;
+  p(r, 15);
+  EXPECT_NE(out.str().find("evaluated 20 cached 0 eta 4h20m"), std::string::npos) << out.str();
+  GenerationReport next = report(3, 1500.0);  // 20 more in 25 min: 60 s and 65 s per evaluation
+  next.evaluations = 20;
+  p(next, 15);  // 2400 s / 35 computed × 20 per generation × 12 left
+  EXPECT_NE(out.str().find("eta 4h34m"), std::string::npos) << out.str();
+}
+
+TEST(Progress, EveryEvaluationTakenBackGivesNoEta) {
+  std::ostringstream out;
+  ProgressPrinter p(out, false);
+  GenerationReport r = report(5, 2.0);
+  r.evaluations = r.resumed_evaluations = 20;
+  p(r, 15);
+  EXPECT_NE(out.str().find("eta ?"), std::string::npos) << out.str();
+}
+
 TEST(Progress, NoTimeYetMeansNoEta) {
   std::ostringstream out;
   ProgressPrinter p(out, false);

@@ -115,10 +115,17 @@ TEST(Runner, AKillInsideAGenerationLosesNoFinishedEvaluation) {
   std::atomic<int> calls{0};
   ExperimentStore store(path);
   Evaluator ev([&] { return std::make_unique<testing::CurveObjective>(&calls); }, 2);
-  run_evolution(spec(6), store, ev);
+  int computed = 0, resumed = 0;
+  run_evolution(spec(6), store, ev, [&](const GenerationReport& r, int) {
+    computed += r.evaluations - r.resumed_evaluations;
+    resumed += r.resumed_evaluations;
+  });
   // Nothing evaluated before the kill is evaluated again, and the stored run (records,
   // cache flags, per-generation counts) is the uninterrupted one.
   EXPECT_EQ(calls.load(), full_calls.load() - before_kill);
+  // The reports tell the evaluations taken back (computed before the kill) from the new ones.
+  EXPECT_EQ(computed, calls.load());
+  EXPECT_GT(resumed, 0);
   EXPECT_EQ(testing::dump_results(store), full);
   Statement s = store.db().prepare("SELECT COUNT(*) FROM pending");
   ASSERT_TRUE(s.step());

@@ -149,6 +149,7 @@ CachedBatchResult evaluate_cached(BatchEvaluator& evaluator, EvalCache& cache,
       res.records[i] = *done;
       cache.insert(keys[i], *done);
       ++res.evaluated;
+      ++res.resumed;
       continue;
     }
     const auto [it, fresh] = first_in_batch.emplace(keys[i], i);

@@ -109,7 +109,8 @@ class EvalCache {
 struct CachedBatchResult {
   std::vector<EvaluationRecord> records;
   std::vector<bool> from_cache;  // true where the record was copied, not computed
-  int evaluated = 0;
+  int evaluated = 0;  // computed now, or taken back from `resumed` (of them: resumed)
+  int resumed = 0;
   int cache_hits = 0;
 };
 

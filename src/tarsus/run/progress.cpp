@@ -23,12 +23,23 @@ ProgressPrinter::ProgressPrinter(std::ostream& out, bool terminal, std::string l
 
 void ProgressPrinter::operator()(const GenerationReport& rep, int total) {
   const int g = rep.stats.generation;
-  // ETA from the generations' own wall times (mean × generations left). Timing from the
-  // first report instead left out the first generation this process computed, so a resumed
-  // run (whose first report comes after an hour of gravel) said "eta 0s".
+  // ETA from the generations' own wall times: the wall time per evaluation computed in
+  // them × the evaluations a generation has (its mean so far) × the generations left, which
+  // is the mean generation time × what is left unless a generation was resumed. Timing
+  // from the first report instead left out the first generation this process computed, so
+  // a resumed run (whose first report comes after an hour of gravel) said "eta 0s"; and the
+  // mean generation time alone counted the resumed generation, whose evaluations taken back
+  // from the store cost no time now, as a short one (gravel: "1h24m" where 4 h were left).
   wall_sum_s_ += rep.wall_s;
   ++reports_;
-  const double eta = wall_sum_s_ > 0.0 ? wall_sum_s_ / reports_ * (total - g) : NAN;
+  evaluations_ += rep.evaluations;
+  computed_ += rep.evaluations - rep.resumed_evaluations;
+  double eta = NAN;
+  if (wall_sum_s_ > 0.0 && computed_ > 0)
+    eta = wall_sum_s_ / static_cast<double>(computed_) *
+          (static_cast<double>(evaluations_) / reports_) * (total - g);
+  else if (wall_sum_s_ > 0.0 && evaluations_ == 0)  // every individual from the cache
+    eta = wall_sum_s_ / reports_ * (total - g);
   char best[32];
   if (std::isfinite(rep.stats.best))
     std::snprintf(best, sizeof best, "%.6g", rep.stats.best);

@@ -21,6 +21,8 @@ class ProgressPrinter {
   std::string label_;
   double wall_sum_s_ = 0.0;  // wall time of the generations reported so far
   int reports_ = 0;
+  long evaluations_ = 0;  // their evaluations, and of those the ones computed in wall_sum_s_
+  long computed_ = 0;
   bool drawn_ = false;
 };
 

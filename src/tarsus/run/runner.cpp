@@ -34,6 +34,7 @@ void evaluate_batch(std::vector<evo::Individual>& batch, const RunSpec& spec, Ba
   for (std::size_t i = 0; i < batch.size(); ++i) batch[i].record = std::move(r.records[i]);
   from_cache = std::move(r.from_cache);
   rep.evaluations = r.evaluated;
+  rep.resumed_evaluations = r.resumed;
   rep.cache_hits = r.cache_hits;
 }
 

@@ -36,6 +36,9 @@ struct RunSpec {
 struct GenerationReport {
   evo::GenerationStats stats;
   int evaluations = 0, cache_hits = 0;
+  // Of the evaluations, those computed before a kill and taken back from the store (their
+  // time is not in wall_s).
+  int resumed_evaluations = 0;
   double wall_s = 0.0;
   bool resumed_from_store = false;  // reported once for the generation a resume starts after
 };
