@@ -175,7 +175,8 @@ TEST(Status, PendingEvaluationsEstimateAnEnvironmentBeforeItsFirstGeneration) {
   EXPECT_NEAR(*p.remaining_s, 750.0 / 2, 1e-9);
   const std::string text = to_text(p, "RUN");
   EXPECT_NE(text.find("gravel           3/18              50.0 s*"), std::string::npos) << text;
-  EXPECT_NE(text.find("* gravel: the mean of its 3 evaluations stored so far, no generation of it stored yet"),
+  EXPECT_NE(text.find("* gravel: the mean of its 3 evaluations stored so far (wall time, slowed by whatever else "
+                      "runs), no generation of it stored yet"),
             std::string::npos) << text;
 
   // With 8 threads for its 4 runs, a run has 2 evaluations in flight: each costs it half.
@@ -249,6 +250,14 @@ TEST(Status, AnEnvironmentWithNothingStoredHasNoEstimateYet) {
                       "its first evaluation"),
             std::string::npos) << text;
   EXPECT_FALSE(p.remaining_s);
+  {  // its first evaluation: an estimate from that one, marked
+    ExperimentStore s(dir.store_path().string());
+    s.begin_run({"gravel", 0}, 1, 2);
+    store_pending(s, {"gravel", 0}, 0, 1, 30.0);
+  }
+  const std::string one = to_text(experiment_progress(dir, "RUN_DIR", 2), "RUN");
+  EXPECT_NE(one.find("* gravel: the time of its one evaluation stored so far (wall time"),
+            std::string::npos) << one;
 }
 
 // A finished experiment is complete, with nothing left; an evolve run lists its one run.

@@ -209,8 +209,12 @@ std::string to_text(const ExperimentProgress& p, const std::string& dir_label) {
       per = v;
       if (e.provisional) {
         per += "*";
-        footnote += "  * " + e.env + ": the mean of its " + std::to_string(e.provisional_from) +
-                    " evaluations stored so far, no generation of it stored yet\n";
+        footnote += "  * " + e.env + ": " +
+                    (e.provisional_from == 1
+                         ? std::string("the time of its one evaluation stored so far")
+                         : "the mean of its " + std::to_string(e.provisional_from) +
+                               " evaluations stored so far") +
+                    " (wall time, slowed by whatever else runs), no generation of it stored yet\n";
       }
     }
     std::string left;
