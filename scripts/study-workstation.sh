@@ -4,7 +4,7 @@
 #   generations) → cross-evaluation (as the study: one stride, the diagonal stored) and the
 #   same on 4 gravel lanes no leg was selected on (`--lanes 4`, ~20 min more) → comparison
 #   tables → HTML report → best legs.
-# About a day on 2 cores (measured: soil under 20 min, gravel ~12 h; water ~7–10 h expected); `nice` it to keep the
+# About a day on 2 cores (measured: soil under 20 min, gravel ~12 h; water ~12–14 h expected); `nice` it to keep the
 # machine usable. Re-running continues where it stopped: finished runs are skipped, a
 # killed run resumes from its last stored evaluation, and the cross table is cached in
 # the store. On a fresh clone with a committed checkpoint (checkpoints/, see its
