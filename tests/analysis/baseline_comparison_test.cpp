@@ -50,6 +50,35 @@ TEST(BaselineComparison, RatioCountsAndOneSidedTest) {
   EXPECT_EQ(to_json(c).at("mann_whitney").at("p_less").get<double>(), c.less.p);
 }
 
+// Gravel's stride is one chaotic sample and the evolved legs were selected on theirs: the
+// comparison says what the two sides are (one stride each, or the stock legs' lane mean).
+TEST(BaselineComparison, GravelSaysWhichStridesAreCompared) {
+  const auto soil = compare_with_baselines(data_with("soil", {0.9}), {baseline_set_from_json(kSoil, "s.json")});
+  EXPECT_TRUE(soil[0].note.empty());
+  EXPECT_TRUE(to_json(soil[0]).at("note").is_null());
+  EXPECT_EQ(baseline_table_text(soil).find("note:"), std::string::npos);
+
+  const std::string legs = R"("legs": [{"leg": "a", "status": "ok", "fitness": 2.3}])";
+  const BaselineSet one = baseline_set_from_json(R"({"environment": "gravel", )" + legs + "}", "g.json");
+  EXPECT_EQ(one.lanes, 1);
+  const auto c1 = compare_with_baselines(data_with("gravel", {0.6, 0.9}), {one});
+  EXPECT_NE(c1[0].note.find("one stride on the same path, on which they were not selected"), std::string::npos)
+      << c1[0].note;
+  EXPECT_NE(baseline_table_text(c1).find("  note: gravel: the evolved legs' fitness is the stride they were "
+                                         "selected on"),
+            std::string::npos) << baseline_table_text(c1);
+  EXPECT_NE(baseline_table_html(c1).find("<p class=\"note\">gravel: "), std::string::npos);
+
+  const BaselineSet five =
+      baseline_set_from_json(R"({"environment": "gravel", "lanes": 5, )" + legs + "}", "g5.json");
+  const auto c5 = compare_with_baselines(data_with("gravel", {0.6, 0.9}), {five});
+  EXPECT_EQ(c5[0].stock_lanes, 5);
+  EXPECT_EQ(to_json(c5[0]).at("stock_lanes").get<int>(), 5);
+  EXPECT_NE(c5[0].note.find("the stock legs' the mean of 5 lanes"), std::string::npos) << c5[0].note;
+  EXPECT_THROW(baseline_set_from_json(R"({"environment": "gravel", "lanes": 0, )" + legs + "}", "g0.json"),
+               InputError);
+}
+
 TEST(BaselineComparison, BadFilesAndUnknownEnvironmentsAreInputErrors) {
   EXPECT_THROW(baseline_set_from_json("{}", "x.json"), InputError);
   EXPECT_THROW(baseline_set_from_json(R"({"environment":"soil","legs":[{"leg":"a","status":"ok"}]})", "x.json"),

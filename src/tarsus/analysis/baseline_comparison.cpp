@@ -8,6 +8,7 @@
 #include "tarsus/analysis/json_util.hpp"
 #include "tarsus/core/error.hpp"
 #include "tarsus/core/file_io.hpp"
+#include "tarsus/env/registry.hpp"
 
 namespace tarsus::analysis {
 
@@ -36,6 +37,12 @@ BaselineSet baseline_set_from_json(const std::string& text, const std::string& s
   s.source = source;
   s.environment = j["environment"].get<std::string>();
   if (j.contains("material") && j["material"].is_string()) s.material = j["material"].get<std::string>();
+  if (j.contains("lanes")) {
+    if (!j["lanes"].is_number_integer() || j["lanes"].get<long long>() < 1 ||
+        j["lanes"].get<long long>() > 1000)
+      throw InputError(source, "lanes", "must be a whole number of lanes, at least 1");
+    s.lanes = static_cast<int>(j["lanes"].get<long long>());
+  }
   for (std::size_t i = 0; i < j["legs"].size(); ++i) {
     const auto& l = j["legs"][i];
     const std::string f = "legs[" + std::to_string(i) + "]";
@@ -103,6 +110,14 @@ std::vector<BaselineComparison> compare_with_baselines(const ExperimentData& dat
       c.less = mann_whitney_u(c.repeat_best, c.stock_fitness, Alternative::kLess);
       c.two_sided = mann_whitney_u(c.repeat_best, c.stock_fitness, Alternative::kTwoSided);
     }
+    c.stock_lanes = set->lanes;
+    if (tarsus::has_lanes(env)) {
+      c.note = env + ": the evolved legs' fitness is the stride they were selected on (as stored)";
+      c.note += set->lanes > 1 ? ", the stock legs' the mean of " + std::to_string(set->lanes) + " lanes"
+                               : "; the stock legs' is one stride on the same path, on which they were not selected";
+      c.note += ", so the evolved side is favoured; the cross-evaluation on held-out lanes (--lanes) shows by how "
+                "much one stride flatters a selected leg";
+    }
     out.push_back(std::move(c));
   }
   return out;
@@ -118,6 +133,8 @@ nlohmann::json to_json(const BaselineComparison& c) {
                       {"evolved_best", json_number(c.evolved_best)},
                       {"ratio", json_number(c.ratio)},
                       {"median_ratio", json_number(c.median_ratio)},
+                      {"stock_lanes", c.stock_lanes},
+                      {"note", c.note.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.note)},
                       {"repeats_beating_best_stock", c.repeats_beating_best_stock}};
   if (c.tested) {
     j["mann_whitney"] = {{"x", "repeats' best fitness"},
@@ -148,6 +165,8 @@ std::string baseline_table_text(const std::vector<BaselineComparison>& cs) {
                   c.tested ? c.two_sided.p : std::nan(""));
     s += buf;
   }
+  for (const BaselineComparison& c : cs)
+    if (!c.note.empty()) s += "  note: " + c.note + "\n";
   return s;
 }
 
@@ -179,7 +198,10 @@ std::string baseline_table_html(const std::vector<BaselineComparison>& cs) {
          (c.tested && c.less.p < 0.05 ? " *" : "") + "</td><td>" + (c.tested ? num(c.two_sided.p, "%.3g") : "–") +
          "</td></tr>";
   }
-  return s + "</tbody></table>";
+  s += "</tbody></table>";
+  for (const BaselineComparison& c : cs)
+    if (!c.note.empty()) s += "<p class=\"note\">" + esc(c.note) + "</p>";
+  return s;
 }
 
 }  // namespace tarsus::analysis

@@ -36,6 +36,7 @@ struct BaselineSet {
   std::string source;  // file
   std::string environment;
   std::string material;
+  int lanes = 1;  // `tarsus baseline --lanes N` (gravel): each leg's fitness is the mean of N
   std::vector<StockResult> legs;
 };
 
@@ -57,6 +58,11 @@ struct BaselineComparison {
   bool tested = false;        // false when either sample is empty
   MannWhitneyResult less;     // alternative "less"
   MannWhitneyResult two_sided;
+  int stock_lanes = 1;        // BaselineSet::lanes
+  // For an environment whose stride is one chaotic sample (gravel, env::has_lanes): what the
+  // two sides are, since the evolved legs were selected on their stored stride and the stock
+  // legs were not ("" otherwise). Printed under the table, in the HTML and in the JSON.
+  std::string note;
 };
 
 // One entry per environment of `data` that has a baseline set (later sets for the same
