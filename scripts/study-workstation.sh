@@ -44,7 +44,8 @@ baselines=()
 for env in $(sqlite3 -readonly "$run/experiment.sqlite" "SELECT DISTINCT env FROM runs ORDER BY env"); do
   [ -e "baselines/results/$env.json" ] && baselines+=(--baseline "baselines/results/$env.json")
 done
-trap 'rm -f "$out"/*.tmp' EXIT
+# (and what an atomic write killed midway leaves: .NAME.tmpPID, in the report's folders too)
+trap 'rm -f "$out"/*.tmp; find "$out" -type f -name ".*.tmp[0-9]*" -delete 2>/dev/null || true' EXIT
 step "cross-evaluation on 4 held-out gravel lanes"
 "$tarsus" cross "$run" --lanes 4
 # Both cross tables come from the store's cache from here on.
