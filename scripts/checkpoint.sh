@@ -13,6 +13,8 @@
 #   <env>_r<k>.sql.xz    every row of one run (individuals, population, generations,
 #                        pending), ordered by primary key; xz output is a function of its
 #                        input, so a finished run's file never changes
+#   cross.sql.xz         the cross-evaluation cache (`tarsus cross`), when there is one, so
+#                        a fresh clone does not evaluate those legs again
 # restore builds RUN_DIR/experiment.sqlite from them; `tarsus experiment` (or `evolve
 # --resume`) then continues as from the original store. Legs (RUN_DIR/legs) are not saved:
 # `tarsus export` writes any stored leg again.
@@ -52,6 +54,11 @@ save() {
         "SELECT * FROM $t WHERE env = '$env' AND repeat = $rep ORDER BY ${!keys}"
     done | xz -6 -T1 >"$tmp/out/${env}_r${rep}.sql.xz"
   done < <(sqlite3 "$tmp/snap.sqlite" "SELECT env, repeat FROM runs ORDER BY env, repeat")
+  if [[ -n "$(sqlite3 "$tmp/snap.sqlite" "SELECT name FROM sqlite_master WHERE type = 'table' AND name = 'cross_evaluations'")" ]]; then
+    sqlite3 "$tmp/snap.sqlite" ".mode insert cross_evaluations" \
+      "SELECT * FROM cross_evaluations ORDER BY env, repeat, birth, target_env, target_config_hash" |
+      xz -6 -T1 >"$tmp/out/cross.sql.xz"
+  fi
   mkdir -p "$out"
   rm -f "$out"/*.sql.xz
   cp "$tmp/out"/* "$out"/

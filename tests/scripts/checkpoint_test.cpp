@@ -39,8 +39,17 @@ TEST(Checkpoint, SavedAndRestoredStoreIsTheSameAndResumes) {
   const Result first = run("experiment '" + f.string() + "' --threads 2 --json");
   ASSERT_EQ(first.exit_code, 0) << first.out;
 
+  // A cross-evaluation cache (as `tarsus cross` leaves one) travels with the checkpoint.
+  ASSERT_EQ(run_shell("sqlite3 '" + (d / "run" / "experiment.sqlite").string() +
+                      "' \"CREATE TABLE cross_evaluations(env TEXT, repeat INTEGER, birth INTEGER, target_env TEXT, "
+                      "target_config_hash TEXT, fitness REAL, PRIMARY KEY(env, repeat, birth, target_env, "
+                      "target_config_hash)); INSERT INTO cross_evaluations VALUES('shape-target', 0, 3, 'soil', "
+                      "'ab12', 0.123456789012345678);\"")
+                .exit_code,
+            0);
   const Result save = run_shell("'" + kScript + "' save '" + (d / "run").string() + "' '" + (d / "ck").string() + "' 2>&1");
   ASSERT_EQ(save.exit_code, 0) << save.out;
+  EXPECT_TRUE(fs::exists(d / "ck" / "cross.sql.xz"));
   EXPECT_TRUE(fs::exists(d / "ck" / "shape-target_r0.sql.xz"));
   EXPECT_TRUE(fs::exists(d / "ck" / "shape-target_r1.sql.xz"));
   const Result restore =
@@ -48,7 +57,7 @@ TEST(Checkpoint, SavedAndRestoredStoreIsTheSameAndResumes) {
   ASSERT_EQ(restore.exit_code, 0) << restore.out;
 
   const fs::path a = d / "run" / "experiment.sqlite", b = d / "back" / "experiment.sqlite";
-  for (const char* table : {"meta", "runs", "individuals", "population", "generations", "pending"}) {
+  for (const char* table : {"meta", "runs", "individuals", "population", "generations", "pending", "cross_evaluations"}) {
     EXPECT_EQ(rows_differing(a, b, table), 0) << table;
     EXPECT_EQ(row_count(a, table), row_count(b, table)) << table;
   }
