@@ -37,11 +37,13 @@ BaselineSet baseline_set_from_json(const std::string& text, const std::string& s
   s.source = source;
   s.environment = j["environment"].get<std::string>();
   if (j.contains("material") && j["material"].is_string()) s.material = j["material"].get<std::string>();
-  if (j.contains("lanes")) {
-    if (!j["lanes"].is_number_integer() || j["lanes"].get<long long>() < 1 ||
-        j["lanes"].get<long long>() > 1000)
-      throw InputError(source, "lanes", "must be a whole number of lanes, at least 1");
-    s.lanes = static_cast<int>(j["lanes"].get<long long>());
+  if (j.contains("lanes")) {  // as `tarsus baseline --lanes` accepts them (check_lanes)
+    if (!j["lanes"].is_number_integer()) throw InputError(source, "lanes", "must be a whole number");
+    const long long n = j["lanes"].get<long long>();
+    const auto as_int = static_cast<int>(std::clamp<long long>(n, std::numeric_limits<int>::min(),
+                                                               std::numeric_limits<int>::max()));
+    check_lanes(s.environment, as_int, source, "lanes");  // [1, kMaxLanes], more than 1 for gravel only
+    s.lanes = as_int;
   }
   for (std::size_t i = 0; i < j["legs"].size(); ++i) {
     const auto& l = j["legs"][i];
