@@ -413,11 +413,10 @@ void DfsphSolver::find_neighbours() {
   // failed r² < H² too. Only faces between two cells are used, which hold also for the
   // edge cells' clamped points.
   const double eps = 1e-9 * kernel_.h, h2_skip = h2 * (1.0 + 1e-9);
-  const int nbmax = max_boundary_;
 #pragma omp parallel num_threads(core::omp_team_size()) reduction(+ : truncated)
   {
   Candidates cand;
-  std::vector<double> bw(sz(nbmax));  // W of each boundary neighbour, for the density
+  std::vector<double> bw(sz(max_boundary_));  // W of each boundary neighbour, for the density
 #pragma omp for schedule(static)
   for (std::int64_t a = 0; a < na; ++a) {
     const std::size_t i = sz(active_[sz(a)]);
