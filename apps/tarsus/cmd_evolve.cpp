@@ -125,6 +125,7 @@ void run_evolve(const EvolveOptions& o) {
 
   if (dir) {
     run::save_run_config(*dir, c);
+    run::ensure_legs_folder(*dir, c, "--out");
   } else {
     dir = run::create_run_directory(c.out_dir, c, o.out.empty() ? source : "--out");
   }

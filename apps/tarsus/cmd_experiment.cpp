@@ -67,6 +67,7 @@ void run_experiment_cmd(const ExperimentOptions& o) {
       throw InputError(o.config, "", "differs from the configuration of the experiment in '" +
                                          dir.root.string() +
                                          "' (config.toml there); use another [output] dir or --out");
+    run::ensure_legs_folder(dir, c, "--out");
   } else {
     dir = run::create_run_directory(c.out_dir, c, o.out.empty() ? o.config : "--out");
   }

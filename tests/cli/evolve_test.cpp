@@ -153,6 +153,30 @@ TEST(Evolve, RefusesExistingRunAndResumeChecksFlags) {
   EXPECT_EQ(nlohmann::json::parse(more.out).at("generations").size(), 6u);
 }
 
+// A run directory restored from a checkpoint (scripts/checkpoint.sh keeps the store and
+// config.toml, not legs/) resumes and writes its legs: the folder is made again.
+TEST(Evolve, AResumedRunWithoutItsLegsFolderWritesItsLegsAgain) {
+  const fs::path d = scratch("no_legs_folder");
+  const fs::path run_dir = d / "run";
+  ASSERT_EQ(run("evolve --env shape-target --generations 1 --population 4 --out '" + run_dir.string() + "'").exit_code,
+            0);
+  ASSERT_TRUE(fs::exists(run_dir / "legs"));
+  fs::remove_all(run_dir / "legs");
+  const Result more = run("evolve --resume --generations 2 --out '" + run_dir.string() + "'");
+  ASSERT_EQ(more.exit_code, 0) << more.out;
+  EXPECT_TRUE(fs::exists(run_dir / "legs" / "gen_0002_best.stl")) << more.out;
+
+  // The same for an experiment, whose runs are all done here: legs/ is back for the next ones.
+  const fs::path f = d / "exp.toml";
+  write(f, "[ga]\ngenerations = 1\npopulation = 4\nchildren = 4\n[output]\ndir = \"" + (d / "exp").string() +
+               "\"\n[experiment]\nrepeats = 1\nenvironments = [\"shape-target\"]\n");
+  ASSERT_EQ(run("experiment '" + f.string() + "'").exit_code, 0);
+  fs::remove_all(d / "exp" / "legs");
+  const Result again = run("experiment '" + f.string() + "'");
+  ASSERT_EQ(again.exit_code, 0) << again.out;
+  EXPECT_TRUE(fs::is_directory(d / "exp" / "legs"));
+}
+
 TEST(Export, WritesBestLegAndGenomes) {
   const fs::path d = scratch("export");
   ASSERT_EQ(run(quick(d / "run")).exit_code, 0);

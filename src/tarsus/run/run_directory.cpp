@@ -30,6 +30,13 @@ RunConfig load_run_config(const RunDirectory& dir, const std::string& flag) {
   return load_config(dir.config_path().string());
 }
 
+void ensure_legs_folder(const RunDirectory& dir, const RunConfig& config, const std::string& flag) {
+  if (config.legs == "none") return;
+  std::error_code ec;
+  fs::create_directories(dir.legs_path(), ec);
+  if (ec) throw InputError(flag, "", "cannot create '" + dir.legs_path().string() + "': " + ec.message());
+}
+
 void save_run_config(const RunDirectory& dir, const RunConfig& config) {
   write_file_atomic(dir.config_path(), config_to_toml(config));
 }

@@ -24,6 +24,11 @@ RunDirectory create_run_directory(const std::filesystem::path& root, const RunCo
                                   const std::string& flag);
 // An existing run: loads its config.toml (InputError when missing).
 RunConfig load_run_config(const RunDirectory& dir, const std::string& flag);
+// An existing run about to continue: creates legs/ again when the configuration writes
+// legs and the folder is gone (a directory restored from a checkpoint, or copied without
+// it), so the first leg written does not fail hours into the resumed run. InputError on
+// `flag` when it cannot be created.
+void ensure_legs_folder(const RunDirectory& dir, const RunConfig& config, const std::string& flag);
 // Rewrites config.toml (e.g. after extending generations on resume).
 void save_run_config(const RunDirectory& dir, const RunConfig& config);
 
