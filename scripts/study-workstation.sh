@@ -39,10 +39,16 @@ step "experiment"
 step "cross-evaluation"
 "$tarsus" cross "$run"
 mkdir -p "$out"
-# The stock legs' results of each environment in the experiment (baselines/results/).
+# The stock legs' results of each environment in the experiment (baselines/results/): on
+# the 4 held-out lanes of the --lanes 4 tables where there is such a file (gravel: then
+# both sides of its evolved-against-stock row are the same 4 lanes, docs/baselines.md).
 baselines=()
 for env in $(sqlite3 -readonly "$run/experiment.sqlite" "SELECT DISTINCT env FROM runs ORDER BY env"); do
-  [ -e "baselines/results/$env.json" ] && baselines+=(--baseline "baselines/results/$env.json")
+  if [ -e "baselines/results/$env-lanes4.json" ]; then
+    baselines+=(--baseline "baselines/results/$env-lanes4.json")
+  elif [ -e "baselines/results/$env.json" ]; then
+    baselines+=(--baseline "baselines/results/$env.json")
+  fi
 done
 # (and what an atomic write killed midway leaves: .NAME.tmpPID, in the report's folders too)
 trap 'rm -f "$out"/*.tmp; find "$out" -type f -name ".*.tmp[0-9]*" -delete 2>/dev/null || true' EXIT

@@ -1,6 +1,8 @@
 // Evolved best against the stock legs: ratio, counts and the one-sided Mann–Whitney test.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "tarsus/analysis/baseline_comparison.hpp"
 #include "tarsus/core/error.hpp"
 
@@ -77,6 +79,44 @@ TEST(BaselineComparison, GravelSaysWhichStridesAreCompared) {
   EXPECT_NE(c5[0].note.find("the stock legs' the mean of 5 lanes"), std::string::npos) << c5[0].note;
   EXPECT_THROW(baseline_set_from_json(R"({"environment": "gravel", "lanes": 0, )" + legs + "}", "g0.json"),
                InputError);
+}
+
+// With the cross table on the stock file's lanes, the evolved side is that table's diagonal:
+// both sides the mean of the same lanes, none of them a stride a leg was selected on.
+TEST(BaselineComparison, GravelOnTheStockFilesLanesUsesTheLanesTablesDiagonal) {
+  const double inf = std::numeric_limits<double>::infinity();
+  CrossTable t;
+  t.environments = {"soil", "gravel"};
+  t.lanes = {1, 4};
+  t.cells.assign(2, std::vector<CrossCell>(2));
+  t.cells[1][1].fitness = {0.7, inf, 1.0};  // gravel's legs on 4 lanes (one rejected there)
+  t.cells[0][0].fitness = {0.2, 0.3, 0.4};
+  ExperimentData d = data_with("gravel", {0.6, 0.9, 0.95});
+  const std::string legs = R"("legs": [{"leg": "a", "status": "ok", "fitness": 2.3},
+                                       {"leg": "b", "status": "ok", "fitness": 0.8}])";
+  const BaselineSet four = baseline_set_from_json(R"({"environment": "gravel", "lanes": 4, )" + legs + "}", "g4.json");
+
+  const auto c = compare_with_baselines(d, {four}, &t);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].evolved_lanes, 4);
+  EXPECT_EQ(c[0].repeat_best, (std::vector<double>{0.7, 1.0}));  // the lanes, not the stored 0.6, 0.9, 0.95
+  EXPECT_DOUBLE_EQ(c[0].evolved_best, 0.7);
+  EXPECT_EQ(c[0].repeats_beating_best_stock, 1);  // 0.7 < 0.8
+  EXPECT_NE(c[0].note.find("both sides the mean of the same 4 lanes"), std::string::npos) << c[0].note;
+  EXPECT_EQ(to_json(c[0]).at("evolved_lanes").get<int>(), 4);
+
+  // Another lane count, or no lanes table: the stored fitness, and the note says so.
+  const BaselineSet five = baseline_set_from_json(R"({"environment": "gravel", "lanes": 5, )" + legs + "}", "g5.json");
+  for (const auto& other : {compare_with_baselines(d, {five}, &t), compare_with_baselines(d, {four})}) {
+    EXPECT_EQ(other[0].evolved_lanes, 1);
+    EXPECT_EQ(other[0].repeat_best, (std::vector<double>{0.6, 0.9, 0.95}));
+    EXPECT_NE(other[0].note.find("the stride they were selected on"), std::string::npos) << other[0].note;
+  }
+  // An environment without lanes keeps its stored fitness whatever the table holds.
+  ExperimentData s = data_with("soil", {0.9});
+  const auto soil = compare_with_baselines(s, {baseline_set_from_json(kSoil, "s.json")}, &t);
+  EXPECT_EQ(soil[0].evolved_lanes, 1);
+  EXPECT_EQ(soil[0].repeat_best, (std::vector<double>{0.9}));
 }
 
 TEST(BaselineComparison, BadFilesAndUnknownEnvironmentsAreInputErrors) {

@@ -74,7 +74,8 @@ BaselineSet read_baseline_file(const std::string& path) {
 }
 
 std::vector<BaselineComparison> compare_with_baselines(const ExperimentData& data,
-                                                       const std::vector<BaselineSet>& sets) {
+                                                       const std::vector<BaselineSet>& sets,
+                                                       const CrossTable* lanes_table) {
   for (const BaselineSet& s : sets)
     if (std::find(data.environments.begin(), data.environments.end(), s.environment) == data.environments.end())
       throw InputError(s.source, "environment",
@@ -88,9 +89,23 @@ std::vector<BaselineComparison> compare_with_baselines(const ExperimentData& dat
     BaselineComparison c;
     c.env = env;
     c.baseline_source = set->source;
-    for (int i : data.of_env(env)) {
-      const double f = data.repeats[static_cast<std::size_t>(i)].best.record.fitness;
-      if (std::isfinite(f)) c.repeat_best.push_back(f);
+    // The lanes table's diagonal when it measured env's legs on the stock file's lanes.
+    const CrossCell* lanes_diagonal = nullptr;
+    if (lanes_table != nullptr && tarsus::has_lanes(env) && set->lanes > 1)
+      for (std::size_t e = 0; e < lanes_table->environments.size(); ++e)
+        if (lanes_table->environments[e] == env && e < lanes_table->lanes.size() &&
+            lanes_table->lanes[e] == set->lanes && e < lanes_table->cells.size() &&
+            e < lanes_table->cells[e].size())
+          lanes_diagonal = &lanes_table->cells[e][e];
+    if (lanes_diagonal != nullptr) {
+      c.evolved_lanes = set->lanes;
+      for (double f : lanes_diagonal->fitness)  // of_env order; +inf (rejected) left out
+        if (std::isfinite(f)) c.repeat_best.push_back(f);
+    } else {
+      for (int i : data.of_env(env)) {
+        const double f = data.repeats[static_cast<std::size_t>(i)].best.record.fitness;
+        if (std::isfinite(f)) c.repeat_best.push_back(f);
+      }
     }
     c.best_stock_fitness = std::numeric_limits<double>::infinity();
     for (const StockResult& r : set->legs) {
@@ -113,7 +128,11 @@ std::vector<BaselineComparison> compare_with_baselines(const ExperimentData& dat
       c.two_sided = mann_whitney_u(c.repeat_best, c.stock_fitness, Alternative::kTwoSided);
     }
     c.stock_lanes = set->lanes;
-    if (tarsus::has_lanes(env)) {
+    if (tarsus::has_lanes(env) && c.evolved_lanes > 1) {
+      c.note = env + ": both sides the mean of the same " + std::to_string(c.evolved_lanes) +
+               " lanes, none of them the stride an evolved leg was selected on (the evolved legs' from the "
+               "cross table on " + std::to_string(c.evolved_lanes) + " lanes)";
+    } else if (tarsus::has_lanes(env)) {
       c.note = env + ": the evolved legs' fitness is the stride they were selected on (as stored)";
       c.note += set->lanes > 1 ? ", the stock legs' the mean of " + std::to_string(set->lanes) + " lanes"
                                : "; the stock legs' is one stride on the same path, on which they were not selected";
@@ -136,6 +155,7 @@ nlohmann::json to_json(const BaselineComparison& c) {
                       {"ratio", json_number(c.ratio)},
                       {"median_ratio", json_number(c.median_ratio)},
                       {"stock_lanes", c.stock_lanes},
+                      {"evolved_lanes", c.evolved_lanes},
                       {"note", c.note.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.note)},
                       {"repeats_beating_best_stock", c.repeats_beating_best_stock}};
   if (c.tested) {

@@ -14,10 +14,18 @@
 //   smaller); p and U1 reported, and the two-sided p beside it. With few stock legs
 //   (m = 4) the smallest one-sided p reachable is 1/C(n+m, m) (exact test: 1/1001 for
 //   n = 10), so p < 0.05 needs most repeats to beat every stock leg.
+//
+// Gravel (an environment with lanes, env::has_lanes): the stored x_r is the stride the GA
+// selected leg r on, which the stock legs never had. When the stock file is a lane mean
+// (`tarsus baseline --lanes N`) and the cross table on lanes (`compare --lanes N`, the
+// same N, so the same lane offsets: env::lane_offset_m) is given, x_r is instead leg r's
+// mean over those N lanes (the lanes table's diagonal cell): both sides the same strides,
+// none of them selected on. Otherwise x_r stays the stored fitness and the note says so.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "tarsus/analysis/cross_evaluation.hpp"
 #include "tarsus/analysis/experiment_data.hpp"
 #include "tarsus/analysis/mann_whitney.hpp"
 
@@ -59,6 +67,7 @@ struct BaselineComparison {
   MannWhitneyResult less;     // alternative "less"
   MannWhitneyResult two_sided;
   int stock_lanes = 1;        // BaselineSet::lanes
+  int evolved_lanes = 1;      // > 1: x is the lanes table's diagonal (both sides on the same lanes)
   // For an environment whose stride is one chaotic sample (gravel, env::has_lanes): what the
   // two sides are, since the evolved legs were selected on their stored stride and the stock
   // legs were not ("" otherwise). Printed under the table, in the HTML and in the JSON.
@@ -67,9 +76,12 @@ struct BaselineComparison {
 
 // One entry per environment of `data` that has a baseline set (later sets for the same
 // environment replace earlier ones). Throws InputError when a set names an environment
-// the data does not have (its source and environment named).
+// the data does not have (its source and environment named). lanes_table: the cross table
+// on lanes (Comparison::cross_lanes), or null; used as above for a set whose lanes equal
+// that table's lanes for its environment.
 std::vector<BaselineComparison> compare_with_baselines(const ExperimentData& data,
-                                                       const std::vector<BaselineSet>& sets);
+                                                       const std::vector<BaselineSet>& sets,
+                                                       const CrossTable* lanes_table = nullptr);
 
 nlohmann::json to_json(const BaselineComparison& c);
 // A text table, one row per environment (empty string when there is nothing to show).
