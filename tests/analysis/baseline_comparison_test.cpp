@@ -112,6 +112,14 @@ TEST(BaselineComparison, GravelOnTheStockFilesLanesUsesTheLanesTablesDiagonal) {
     EXPECT_EQ(other[0].repeat_best, (std::vector<double>{0.6, 0.9, 0.95}));
     EXPECT_NE(other[0].note.find("the stride they were selected on"), std::string::npos) << other[0].note;
   }
+  // An odd lane count includes offset 0, the stride evolution selected on: the note says so.
+  CrossTable t5 = t;
+  t5.lanes = {1, 5};
+  const auto odd = compare_with_baselines(d, {five}, &t5);
+  EXPECT_EQ(odd[0].evolved_lanes, 5);
+  EXPECT_NE(odd[0].note.find("one of them (offset 0) the stride the evolved legs were selected on"),
+            std::string::npos) << odd[0].note;
+  EXPECT_EQ(c[0].note.find("offset 0"), std::string::npos) << c[0].note;
   // An environment without lanes keeps its stored fitness whatever the table holds.
   ExperimentData s = data_with("soil", {0.9});
   const auto soil = compare_with_baselines(s, {baseline_set_from_json(kSoil, "s.json")}, &t);

@@ -129,9 +129,12 @@ std::vector<BaselineComparison> compare_with_baselines(const ExperimentData& dat
     }
     c.stock_lanes = set->lanes;
     if (tarsus::has_lanes(env) && c.evolved_lanes > 1) {
+      // Lane offsets (env::lane_offset_m): an odd count includes offset 0, the stride of evolution.
       c.note = env + ": both sides the mean of the same " + std::to_string(c.evolved_lanes) +
-               " lanes, none of them the stride an evolved leg was selected on (the evolved legs' from the "
-               "cross table on " + std::to_string(c.evolved_lanes) + " lanes)";
+               " lanes (the evolved legs' from the cross table on lanes), ";
+      c.note += c.evolved_lanes % 2 == 0
+                    ? "none of them the stride an evolved leg was selected on"
+                    : "one of them (offset 0) the stride the evolved legs were selected on, which favours them a little";
     } else if (tarsus::has_lanes(env)) {
       c.note = env + ": the evolved legs' fitness is the stride they were selected on (as stored)";
       c.note += set->lanes > 1 ? ", the stock legs' the mean of " + std::to_string(set->lanes) + " lanes"
