@@ -45,7 +45,7 @@ void setup_compare(CLI::App& app) {
     const auto data = analysis::load_experiment(o->run_dirs);
     auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads, {}, o->lanes,
                                progress_line);
-    c.baselines = analysis::compare_with_baselines(data, sets, c.cross_lanes ? &*c.cross_lanes : nullptr);
+    c.baselines = analysis::compare_with_baselines(data, sets, c.cross_lanes);
     print(o->json ? analysis::to_json(c).dump(2) + "\n" : analysis::to_text(c));
   });
 }

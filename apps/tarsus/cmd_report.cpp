@@ -50,7 +50,7 @@ void setup_report(CLI::App& app) {
     const auto data = analysis::load_experiment(o->run_dirs);
     auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads, {}, o->lanes,
                                progress_line);
-    c.baselines = analysis::compare_with_baselines(data, sets, c.cross_lanes ? &*c.cross_lanes : nullptr);
+    c.baselines = analysis::compare_with_baselines(data, sets, c.cross_lanes);
     const int files = analysis::write_report(c, data, o->out, analysis::default_web_dir());
     const std::string index = o->out + "/index.html";
     if (o->json)

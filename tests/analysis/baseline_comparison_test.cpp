@@ -96,7 +96,7 @@ TEST(BaselineComparison, GravelOnTheStockFilesLanesUsesTheLanesTablesDiagonal) {
                                        {"leg": "b", "status": "ok", "fitness": 0.8}])";
   const BaselineSet four = baseline_set_from_json(R"({"environment": "gravel", "lanes": 4, )" + legs + "}", "g4.json");
 
-  const auto c = compare_with_baselines(d, {four}, &t);
+  const auto c = compare_with_baselines(d, {four}, t);
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c[0].evolved_lanes, 4);
   EXPECT_EQ(c[0].repeat_best, (std::vector<double>{0.7, 1.0}));  // the lanes, not the stored 0.6, 0.9, 0.95
@@ -107,7 +107,7 @@ TEST(BaselineComparison, GravelOnTheStockFilesLanesUsesTheLanesTablesDiagonal) {
 
   // Another lane count, or no lanes table: the stored fitness, and the note says so.
   const BaselineSet five = baseline_set_from_json(R"({"environment": "gravel", "lanes": 5, )" + legs + "}", "g5.json");
-  for (const auto& other : {compare_with_baselines(d, {five}, &t), compare_with_baselines(d, {four})}) {
+  for (const auto& other : {compare_with_baselines(d, {five}, t), compare_with_baselines(d, {four})}) {
     EXPECT_EQ(other[0].evolved_lanes, 1);
     EXPECT_EQ(other[0].repeat_best, (std::vector<double>{0.6, 0.9, 0.95}));
     EXPECT_NE(other[0].note.find("the stride they were selected on"), std::string::npos) << other[0].note;
@@ -115,14 +115,14 @@ TEST(BaselineComparison, GravelOnTheStockFilesLanesUsesTheLanesTablesDiagonal) {
   // An odd lane count includes offset 0, the stride evolution selected on: the note says so.
   CrossTable t5 = t;
   t5.lanes = {1, 5};
-  const auto odd = compare_with_baselines(d, {five}, &t5);
+  const auto odd = compare_with_baselines(d, {five}, t5);
   EXPECT_EQ(odd[0].evolved_lanes, 5);
   EXPECT_NE(odd[0].note.find("one of them (offset 0) the stride the evolved legs were selected on"),
             std::string::npos) << odd[0].note;
   EXPECT_EQ(c[0].note.find("offset 0"), std::string::npos) << c[0].note;
   // An environment without lanes keeps its stored fitness whatever the table holds.
   ExperimentData s = data_with("soil", {0.9});
-  const auto soil = compare_with_baselines(s, {baseline_set_from_json(kSoil, "s.json")}, &t);
+  const auto soil = compare_with_baselines(s, {baseline_set_from_json(kSoil, "s.json")}, t);
   EXPECT_EQ(soil[0].evolved_lanes, 1);
   EXPECT_EQ(soil[0].repeat_best, (std::vector<double>{0.9}));
 }

@@ -75,7 +75,7 @@ BaselineSet read_baseline_file(const std::string& path) {
 
 std::vector<BaselineComparison> compare_with_baselines(const ExperimentData& data,
                                                        const std::vector<BaselineSet>& sets,
-                                                       const CrossTable* lanes_table) {
+                                                       const std::optional<CrossTable>& lanes_table) {
   for (const BaselineSet& s : sets)
     if (std::find(data.environments.begin(), data.environments.end(), s.environment) == data.environments.end())
       throw InputError(s.source, "environment",
@@ -91,12 +91,12 @@ std::vector<BaselineComparison> compare_with_baselines(const ExperimentData& dat
     c.baseline_source = set->source;
     // The lanes table's diagonal when it measured env's legs on the stock file's lanes.
     const CrossCell* lanes_diagonal = nullptr;
-    if (lanes_table != nullptr && tarsus::has_lanes(env) && set->lanes > 1)
-      for (std::size_t e = 0; e < lanes_table->environments.size(); ++e)
-        if (lanes_table->environments[e] == env && e < lanes_table->lanes.size() &&
-            lanes_table->lanes[e] == set->lanes && e < lanes_table->cells.size() &&
-            e < lanes_table->cells[e].size())
-          lanes_diagonal = &lanes_table->cells[e][e];
+    if (lanes_table && tarsus::has_lanes(env) && set->lanes > 1) {
+      const CrossTable& t = *lanes_table;  // lanes and cells per environment (cross_evaluate)
+      const auto e = static_cast<std::size_t>(std::find(t.environments.begin(), t.environments.end(), env) -
+                                              t.environments.begin());
+      if (e < t.environments.size() && t.lanes[e] == set->lanes) lanes_diagonal = &t.cells[e][e];
+    }
     if (lanes_diagonal != nullptr) {
       c.evolved_lanes = set->lanes;
       for (double f : lanes_diagonal->fitness)  // of_env order; +inf (rejected) left out

@@ -19,9 +19,11 @@
 // selected leg r on, which the stock legs never had. When the stock file is a lane mean
 // (`tarsus baseline --lanes N`) and the cross table on lanes (`compare --lanes N`, the
 // same N, so the same lane offsets: env::lane_offset_m) is given, x_r is instead leg r's
-// mean over those N lanes (the lanes table's diagonal cell): both sides the same strides,
-// none of them selected on. Otherwise x_r stays the stored fitness and the note says so.
+// mean over those N lanes (the lanes table's diagonal cell): both sides the same strides
+// (with an even N none of them the selected stride; an odd N includes offset 0, and the
+// note says so). Otherwise x_r stays the stored fitness and the note says so.
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,11 +79,11 @@ struct BaselineComparison {
 // One entry per environment of `data` that has a baseline set (later sets for the same
 // environment replace earlier ones). Throws InputError when a set names an environment
 // the data does not have (its source and environment named). lanes_table: the cross table
-// on lanes (Comparison::cross_lanes), or null; used as above for a set whose lanes equal
+// on lanes (Comparison::cross_lanes), if any; used as above for a set whose lanes equal
 // that table's lanes for its environment.
 std::vector<BaselineComparison> compare_with_baselines(const ExperimentData& data,
                                                        const std::vector<BaselineSet>& sets,
-                                                       const CrossTable* lanes_table = nullptr);
+                                                       const std::optional<CrossTable>& lanes_table = {});
 
 nlohmann::json to_json(const BaselineComparison& c);
 // A text table, one row per environment (empty string when there is nothing to show).

@@ -7,6 +7,17 @@ namespace tarsus::run {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// legs/ and the folders above it; InputError on `flag` when it cannot be created.
+void make_legs_folder(const RunDirectory& dir, const std::string& flag) {
+  std::error_code ec;
+  fs::create_directories(dir.legs_path(), ec);
+  if (ec) throw InputError(flag, "", "cannot create '" + dir.legs_path().string() + "': " + ec.message());
+}
+
+}  // namespace
+
 RunDirectory create_run_directory(const fs::path& root, const RunConfig& config,
                                   const std::string& flag) {
   RunDirectory dir{root};
@@ -17,8 +28,7 @@ RunDirectory create_run_directory(const fs::path& root, const RunConfig& config,
   std::error_code ec;
   if (fs::exists(root, ec) && !fs::is_directory(root, ec))
     throw InputError(flag, "", "'" + root.string() + "' exists and is not a directory");
-  fs::create_directories(dir.legs_path(), ec);
-  if (ec) throw InputError(flag, "", "cannot create '" + dir.legs_path().string() + "': " + ec.message());
+  make_legs_folder(dir, flag);
   write_file_atomic(dir.config_path(), config_to_toml(config));
   return dir;
 }
@@ -31,10 +41,7 @@ RunConfig load_run_config(const RunDirectory& dir, const std::string& flag) {
 }
 
 void ensure_legs_folder(const RunDirectory& dir, const RunConfig& config, const std::string& flag) {
-  if (config.legs == "none") return;
-  std::error_code ec;
-  fs::create_directories(dir.legs_path(), ec);
-  if (ec) throw InputError(flag, "", "cannot create '" + dir.legs_path().string() + "': " + ec.message());
+  if (config.legs != "none") make_legs_folder(dir, flag);
 }
 
 void save_run_config(const RunDirectory& dir, const RunConfig& config) {
