@@ -1,4 +1,4 @@
-// tarsus cross RUN_DIR... [--threads T] [--lanes N] [--json]
+// tarsus cross RUN_DIR... [--threads T] [--lanes N] [--finished] [--json]
 // The cross-evaluation table (analysis/cross_evaluation.hpp): the best leg of each repeat
 // evaluated in every environment of the given runs, cached in the runs' stores.
 #include <memory>
@@ -18,6 +18,7 @@ struct CrossOptions {
   std::vector<std::string> run_dirs;
   int threads = 0;
   int lanes = 0;
+  bool finished = false;
   bool json = false;
 };
 
@@ -33,11 +34,16 @@ void setup_cross(CLI::App& app) {
                   "Gravel: re-evaluate every leg, the diagonal's too, as the mean of N lanes (4: none is "
                   "the stride the legs were selected on)")
       ->type_name("N")->check(CLI::Range(2, tarsus::kMaxLanes));
+  sub->add_flag("--finished", o->finished,
+                "Only the legs of finished runs (the others still running are left out and named); "
+                "what it evaluates is cached for the full cross-evaluation");
   sub->add_flag("--json", o->json, "Print the table as one JSON object");
   sub->callback([o] {
     const auto data = analysis::load_experiment(o->run_dirs);
     const auto table = analysis::cross_evaluate(data, analysis::builtin_objective_lookup(), o->threads,
-                                               o->lanes, progress_line);
+                                               o->lanes, progress_line,
+                                               o->finished ? analysis::CrossLegs::kFinishedRuns
+                                                           : analysis::CrossLegs::kAllRuns);
     print(o->json ? analysis::to_json(table).dump(2) + "\n" : analysis::to_text(table));
   });
 }

@@ -128,6 +128,57 @@ TEST_F(Fixture, AStoppedCrossEvaluationKeepsItsFinishedEvaluations) {
   EXPECT_EQ(t.evaluated, 5);
 }
 
+// --finished: while some runs still go on, only the finished runs' legs are evaluated;
+// the unfinished ones are left out of every cell (and named), their column keeps its
+// configuration, and the full cross-evaluation later evaluates only what was left out.
+TEST_F(Fixture, FinishedRunsOnlyLeavesTheUnfinishedOutAndTheFullTableReusesItsCells) {
+  {
+    tarsus::run::Database db((dir / "experiment.sqlite").string(), false);
+    db.exec("UPDATE runs SET status = 'running' WHERE env = 'b' AND repeat >= 2");
+  }
+  const ExperimentData data = load_experiment({dir.string()});
+  const CrossTable part = cross_evaluate(data, lookup, 1, 0, {}, CrossLegs::kFinishedRuns);
+  EXPECT_EQ(part.evaluated, 4 + 2);  // a's 4 legs in b, b's 2 finished legs in a
+  EXPECT_EQ(calls, 6);
+  ASSERT_EQ(part.left_out.size(), 2u);
+  EXPECT_EQ(part.left_out[0].rfind("b r2 at ", 0), 0u) << part.left_out[0];
+  EXPECT_EQ(part.left_out[1].rfind("b r3 at ", 0), 0u) << part.left_out[1];
+  EXPECT_EQ(part.cells[0][0].fitness.size(), 4u);
+  EXPECT_EQ(part.cells[0][1].fitness.size(), 4u);
+  EXPECT_EQ(part.cells[1][0].fitness.size(), 2u);
+  EXPECT_EQ(part.cells[1][1].fitness.size(), 2u);  // b's diagonal: its finished repeats
+  EXPECT_TRUE(part.cells[1][0].vs_diagonal.has_value());
+  EXPECT_NE(to_text(part).find("left out, unfinished: b r2 at "), std::string::npos) << to_text(part);
+  EXPECT_EQ(to_json(part)["left_out"].size(), 2u);
+
+  const CrossTable full = cross_evaluate(data, lookup, 1);
+  EXPECT_EQ(full.evaluated, 2);  // b r2 and r3 in a
+  EXPECT_EQ(full.cached, 6);
+  EXPECT_EQ(calls, 8);
+  EXPECT_TRUE(full.left_out.empty());
+  EXPECT_EQ(full.cells[1][0].fitness.size(), 4u);
+  EXPECT_EQ(to_text(full).find("left out"), std::string::npos);
+}
+
+// An environment none of whose runs has finished has an empty row and diagonal, and no
+// test in its column; the other columns are measured as usual.
+TEST_F(Fixture, FinishedRunsOnlyWithAnEnvironmentNotFinishedAnywhere) {
+  {
+    tarsus::run::Database db((dir / "experiment.sqlite").string(), false);
+    db.exec("UPDATE runs SET status = 'running' WHERE env = 'b'");
+  }
+  const CrossTable t =
+      cross_evaluate(load_experiment({dir.string()}), lookup, 1, 0, {}, CrossLegs::kFinishedRuns);
+  EXPECT_EQ(t.evaluated, 4);  // a's legs in b
+  EXPECT_EQ(t.left_out.size(), 4u);
+  EXPECT_TRUE(t.cells[1][0].fitness.empty());
+  EXPECT_TRUE(t.cells[1][1].fitness.empty());
+  EXPECT_FALSE(t.cells[0][1].vs_diagonal.has_value());  // b's diagonal is empty
+  EXPECT_FALSE(t.cells[1][0].vs_diagonal.has_value());
+  EXPECT_EQ(t.cells[0][1].fitness.size(), 4u);
+  EXPECT_NE(to_text(t).find("–"), std::string::npos);
+}
+
 TEST_F(Fixture, RejectedLegsRankWorst) {
   const ExperimentData data = load_experiment({dir.string()});
   const CrossTable t = cross_evaluate(data, lookup, 1);

@@ -97,10 +97,21 @@ int lane_count(const CrossTable& t) {
 }
 
 CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
-                          int lanes, const CrossProgressFn& progress) {
+                          int lanes, const CrossProgressFn& progress, CrossLegs legs) {
   check_lanes_option(lanes);
   CrossTable t;
   t.environments = data.environments;
+  const std::size_t nr = data.repeats.size();
+  std::vector<bool> included(nr, true);
+  for (std::size_t i = 0; i < nr; ++i) {
+    const RepeatData& r = data.repeats[i];
+    if (legs == CrossLegs::kFinishedRuns && !r.finished) {
+      included[i] = false;
+      std::string at = r.label() + " at " + std::to_string(r.last_generation);
+      if (r.generations_target >= 0) at += "/" + std::to_string(r.generations_target);
+      t.left_out.push_back(at);
+    }
+  }
   const std::size_t ne = t.environments.size();
   // Environments whose strides are samples get the lanes; the others one stride, as evolved.
   t.lanes.assign(ne, 1);
@@ -132,7 +143,6 @@ CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& loo
     return *s;
   };
 
-  const std::size_t nr = data.repeats.size();
   std::vector<std::vector<double>> fitness(nr, std::vector<double>(ne, kInf));
   std::vector<std::string> genome_json(nr);
   for (std::size_t i = 0; i < nr; ++i) {
@@ -144,6 +154,7 @@ CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& loo
     std::vector<std::size_t> todo;
     for (std::size_t i = 0; i < nr; ++i) {
       const RepeatData& r = data.repeats[i];
+      if (!included[i]) continue;
       if (r.env == t.environments[e] && t.lanes[e] == 1) continue;  // the stored fitness
       auto s = store_of(r).db().prepare(
           "SELECT fitness, status FROM cross_evaluations WHERE env = ? AND repeat = ? AND birth = ? "
@@ -210,7 +221,8 @@ CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& loo
       c.origin = t.environments[o];
       c.target = t.environments[e];
       c.diagonal = o == e;
-      for (int i : data.of_env(c.origin)) c.fitness.push_back(fitness[i][e]);
+      for (int i : data.of_env(c.origin))
+        if (included[i]) c.fitness.push_back(fitness[i][e]);
       c.n_rejected = static_cast<int>(std::count_if(c.fitness.begin(), c.fitness.end(),
                                                     [](double v) { return !std::isfinite(v); }));
       c.stats = mean_se(c.fitness);
@@ -220,6 +232,7 @@ CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& loo
     for (std::size_t o = 0; o < ne; ++o) {
       if (o == e) continue;
       CrossCell& c = t.cells[o][e];
+      if (diag.fitness.empty() || c.fitness.empty()) continue;  // a row left out: no test
       double top = -kInf;
       for (double v : diag.fitness) if (std::isfinite(v)) top = std::max(top, v);
       for (double v : c.fitness) if (std::isfinite(v)) top = std::max(top, v);
@@ -253,7 +266,7 @@ nlohmann::json to_json(const CrossTable& t) {
   nlohmann::json lanes = nlohmann::json::object();
   for (std::size_t e = 0; e < t.environments.size() && e < t.lanes.size(); ++e)
     lanes[t.environments[e]] = t.lanes[e];
-  return {{"environments", t.environments}, {"cells", cells}, {"lanes", lanes},
+  return {{"environments", t.environments}, {"cells", cells}, {"lanes", lanes}, {"left_out", t.left_out},
           {"evaluated", t.evaluated}, {"cached", t.cached},
           {"fitness_note", "minimised; rejected legs are +inf (null), left out of mean/se, ranked worst in the test"}};
 }
@@ -299,6 +312,11 @@ std::string to_text(const CrossTable& t) {
     }
   s << (any_lanes ? "elsewhere " : "") << "stored fitness, n = repeats per environment; " << t.evaluated
     << " evaluated now, " << t.cached << " from the cache)\n";
+  if (!t.left_out.empty()) {
+    s << "(finished runs only; left out, unfinished:";
+    for (std::size_t k = 0; k < t.left_out.size(); ++k) s << (k ? ", " : " ") << t.left_out[k];
+    s << ")\n";
+  }
   return s.str();
 }
 

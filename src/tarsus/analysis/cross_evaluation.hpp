@@ -50,8 +50,15 @@ struct CrossCell {
   std::optional<MannWhitneyResult> vs_diagonal_less;  // H1: the diagonal's fitness is lower
 };
 
+// Whose best legs are evaluated: every repeat's, or only those of the runs the store marks
+// done (`tarsus cross --finished`: the finished environments' cells while other runs still
+// go on; the cells it stores are those the full cross-evaluation reads back from the cache).
+// Each column's configuration is its environment's, finished or not.
+enum class CrossLegs { kAllRuns, kFinishedRuns };
+
 struct CrossTable {
   std::vector<std::string> environments;
+  std::vector<std::string> left_out;  // kFinishedRuns: the unfinished repeats ("fluid r0 at 7/15")
   std::vector<int> lanes;  // per environment: strides averaged per cell (1: as evolved, diagonal stored)
   std::vector<std::vector<CrossCell>> cells;  // [origin][target]
   int evaluated = 0;  // evaluations run now
@@ -71,7 +78,8 @@ using CrossProgressFn = std::function<void(const std::string& line)>;
 // Each evaluation is stored in the cache as it finishes, so a stopped cross-evaluation
 // keeps every finished one and a rerun evaluates only the rest.
 CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
-                          int lanes = 0, const CrossProgressFn& progress = {});
+                          int lanes = 0, const CrossProgressFn& progress = {},
+                          CrossLegs legs = CrossLegs::kAllRuns);
 
 // The configuration text with [env] lanes = n.
 std::string config_with_lanes(const std::string& config_toml, int n, const std::string& source);
