@@ -25,6 +25,21 @@ TEST(Cross, JsonTableOfTwoRuns) {
   EXPECT_NE(text.out.find("shape-target"), std::string::npos);
 }
 
+// --finished with every run finished leaves nothing out: the same cells as without it.
+// (Unfinished runs left out: tests/analysis/cross_evaluation_test.cpp.)
+TEST(Cross, FinishedWithEveryRunFinishedIsTheFullTable) {
+  const fs::path d = scratch("cross_finished");
+  const fs::path a = small_run(d, "a", 1), b = small_run(d, "b", 2);
+  const std::string dirs = "'" + a.string() + "' '" + b.string() + "'";
+  const Result part = run("cross " + dirs + " --finished --json");
+  ASSERT_EQ(part.exit_code, 0) << part.out;
+  const Result full = run("cross " + dirs + " --json");
+  ASSERT_EQ(full.exit_code, 0) << full.out;
+  const auto jp = nlohmann::json::parse(part.out), jf = nlohmann::json::parse(full.out);
+  EXPECT_EQ(jp["left_out"], nlohmann::json::array());
+  EXPECT_EQ(jp["cells"], jf["cells"]);
+}
+
 TEST(Cross, BadDirectoryExits2) {
   const Result r = run("cross /nonexistent/run", true);
   EXPECT_EQ(r.exit_code, 2);
