@@ -203,12 +203,10 @@ std::string to_text(const Comparison& c) {
                 "worst", "converged at gen (mean best within 1%)");
   s << buf;
   for (const auto& x : c.curves) {
-    std::snprintf(buf, sizeof buf, "  %-12s %-8d %-20s %-20s %-20s %s\n", x.env.c_str(),
-                  static_cast<int>(x.repeat_convergence.size()),
-                  format_mean_se(x.final_best.mean, x.final_best.se).c_str(),
-                  format_mean_se(x.final_mean.mean, x.final_mean.se).c_str(),
-                  format_mean_se(x.final_worst.mean, x.final_worst.se).c_str(), convergence_label(x).c_str());
-    s << buf;
+    std::snprintf(buf, sizeof buf, "  %-12s %-8d ", x.env.c_str(), static_cast<int>(x.repeat_convergence.size()));
+    s << buf << pad_right(format_mean_se(x.final_best.mean, x.final_best.se), 20) << " "
+      << pad_right(format_mean_se(x.final_mean.mean, x.final_mean.se), 20) << " "
+      << pad_right(format_mean_se(x.final_worst.mean, x.final_worst.se), 20) << " " << convergence_label(x) << "\n";
   }
   for (const auto& x : c.curves)
     if (const std::string note = unfinished_note(x); !note.empty()) s << "  (" << note << ")\n";

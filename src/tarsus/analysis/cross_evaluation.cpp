@@ -281,10 +281,7 @@ std::string to_text(const CrossTable& t) {
   char buf[128];
   std::snprintf(buf, sizeof buf, "%-15s", "origin \\ env");
   s << buf;
-  for (const auto& e : t.environments) {
-    std::snprintf(buf, sizeof buf, "%-*s", w, e.c_str());
-    s << buf;
-  }
+  for (const auto& e : t.environments) s << pad_right(e, w);
   s << "\n";
   for (const auto& row : t.cells) {
     std::snprintf(buf, sizeof buf, "%-15s", row.front().origin.c_str());
@@ -297,8 +294,7 @@ std::string to_text(const CrossTable& t) {
         std::snprintf(buf, sizeof buf, " p=%.3g", c.vs_diagonal->p);
         cell += buf;
       }
-      std::snprintf(buf, sizeof buf, "%-*s", w, cell.c_str());
-      s << buf;
+      s << pad_right(cell, w);
     }
     s << "\n";
   }
