@@ -106,6 +106,7 @@ LegInput read_leg_input(const EvaluateOptions& opt, const EvaluationConfig& conf
     mo.unit_per_m = opt.unit == "m" ? 1.0 : kMillimetresPerMetre;
     mo.align = opt.align;
     mo.allow_self_intersection = opt.allow_self_intersection;
+    mo.check_length = opt.voxels.empty();  // with the leg's voxels, their own check decides
     mo.grid = config.voxelize;
     LegMesh leg = load_leg_mesh(opt.mesh, mo);
     in.mesh = std::move(leg.mesh);
@@ -266,6 +267,11 @@ void run_evaluate(const EvaluateOptions& opt) {
   o << (from_genome ? "genome        " : opt.mesh.empty() ? "voxels        " : "mesh          ") << leg_name << "\n";
   o << "environment   " << opt.env << (opt.soil.empty() ? "" : " (" + opt.soil + ")") << "\n";
   if (!r.ok()) o << "status        rejected: " << r.reject_kind << " — " << r.reject_reason << "\n";
+  if (!r.ok() && !opt.mesh.empty() && opt.voxels.empty() &&
+      (r.reject_kind == "empty" || r.reject_kind == "disconnected"))
+    o << "hint          the mesh was voxelised at the voxel centres, which a thin leg's smoothed surface can "
+         "miss; with its voxels (--voxels, from `tarsus export --voxels` or `tarsus shape --voxels`) it is "
+         "evaluated as it was simulated\n";
   char line[256];
   std::snprintf(line, sizeof line, "fitness       %.6g\n", r.fitness);
   o << line;

@@ -1,8 +1,12 @@
-// tarsus export RUN_DIR [--generation G] [--best] [--stl|--obj] [--env E] [--repeat R] -o DIR
+// tarsus export RUN_DIR [--generation G] [--best] [--stl|--obj] [--bracket [--bracket-config F]]
+//               [--voxels] [--svg] [--env E] [--repeat R] -o DIR
 // Writes the population of a generation (default: the last one written) of each run in the
 // store as printable meshes (millimetres) plus the genome JSON beside each, named
 // <env>_r<repeat>_g<generation>_rank<k>.{stl|obj,json}. --best: only rank 0. --svg adds a
 // picture of each leg (<stem>.svg: front and side views, titled with its fitness).
+// --bracket adds the print-only mounting plate to each mesh file (as `tarsus shape
+// --bracket`; dimensions from configs/bracket.toml's format, built-in by default). --voxels
+// adds <stem>.voxels.json, the voxels the leg was evaluated with.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -18,15 +22,16 @@
 #include "tarsus/run/leg_export.hpp"
 #include "tarsus/run/run_directory.hpp"
 #include "tarsus/run/store.hpp"
+#include "tarsus/shape/bracket.hpp"
 
 namespace tarsus::cli {
 
 namespace {
 
 struct ExportOptions {
-  std::string run_dir, out, env;
+  std::string run_dir, out, env, bracket_config;
   int generation = -1, repeat = -1;
-  bool best = false, stl = false, obj = false, svg = false, json = false;
+  bool best = false, stl = false, obj = false, svg = false, json = false, bracket = false, voxels = false;
 };
 
 void run_export(const ExportOptions& o) {
@@ -36,6 +41,11 @@ void run_export(const ExportOptions& o) {
     throw InputError(o.run_dir, "", "is not a run directory (no experiment.sqlite)");
   if (o.stl && o.obj) throw InputError("--obj", "", "give either --stl or --obj, not both");
   const std::string format = o.obj ? "obj" : "stl";
+  if (!o.bracket_config.empty() && !o.bracket)
+    throw InputError("--bracket-config", "", "given without --bracket");
+  BracketParams bracket;
+  if (!o.bracket_config.empty())
+    bracket = bracket_params_from_toml(read_text_file(o.bracket_config), o.bracket_config);
   run::ExperimentStore store(dir.store_path().string(), run::Database::ReadOnly{});
   const run::ReadSnapshot snapshot(store.db());
   // Validate everything before writing anything.
@@ -85,15 +95,23 @@ void run_export(const ExportOptions& o) {
         title = t.str();
       }
       // One surface for the mesh and its picture.
-      const bool mesh = run::write_leg(fs::path(o.out) / stem, ind.genome, format, o.svg ? &title : nullptr);
-      files.push_back({{"stem", stem}, {"mesh", mesh}, {"svg", o.svg && mesh}, {"valid", evo::is_valid(ind.record)},
+      run::LegFiles leg_files;
+      leg_files.format = format;
+      leg_files.voxels = o.voxels;
+      if (o.svg) leg_files.svg_title = title;
+      if (o.bracket) leg_files.bracket = bracket;
+      const bool mesh = run::write_leg(fs::path(o.out) / stem, ind.genome, leg_files);
+      files.push_back({{"stem", stem}, {"mesh", mesh}, {"svg", o.svg && mesh}, {"voxels", o.voxels && mesh},
+                       {"valid", evo::is_valid(ind.record)},
                        {"fitness", evo::is_valid(ind.record) ? nlohmann::json(ind.record.fitness) : nlohmann::json(nullptr)}});
     }
   if (o.json) {
-    print(nlohmann::json{{"out", o.out}, {"format", format}, {"files", files}}.dump(2) + "\n");
+    print(nlohmann::json{{"out", o.out}, {"format", format}, {"bracket", o.bracket}, {"files", files}}.dump(2) +
+          "\n");
   } else {
     std::ostringstream s;
-    s << "exported " << files.size() << " legs (" << format << (o.svg ? " + svg" : "") << " + genome JSON) to "
+    s << "exported " << files.size() << " legs (" << format << (o.bracket ? " with bracket" : "")
+      << (o.svg ? " + svg" : "") << (o.voxels ? " + voxels" : "") << " + genome JSON) to "
       << o.out << "\n";
     print(s.str());
   }
@@ -108,7 +126,13 @@ void setup_export(CLI::App& app) {
   sub->add_flag("--best", o->best, "Only the best individual of the generation");
   sub->add_flag("--stl", o->stl, "STL meshes (default)");
   sub->add_flag("--obj", o->obj, "OBJ meshes");
-  sub->add_flag("--svg", o->svg, "Also a picture of each leg (front and side views, SVG)");
+  sub->add_flag("--bracket", o->bracket, "Add the mounting bracket plate to each mesh (print only; not simulated)");
+  sub->add_option("--bracket-config", o->bracket_config,
+                  "Bracket dimensions (TOML, see configs/bracket.toml); default: built-in")
+      ->type_name("F.toml");
+  sub->add_flag("--voxels", o->voxels,
+                "Also each leg's voxels (<stem>.voxels.json), for evaluate --mesh F.stl --voxels F.voxels.json");
+  sub->add_flag("--svg", o->svg, "Also a picture of each leg (front and side views, SVG; the leg alone)");
   sub->add_option("--env", o->env, "Only runs of this environment")->type_name("E");
   sub->add_option("--repeat", o->repeat, "Only this repeat")->type_name("R")->check(CLI::NonNegativeNumber);
   sub->add_option("-o,--out", o->out, "Output folder (created)")->required()->type_name("DIR");

@@ -15,6 +15,7 @@
 #include "tarsus/core/file_io.hpp"
 #include "tarsus/genome/genome_json.hpp"
 #include "tarsus/shape/bracket.hpp"
+#include "tarsus/shape/voxel_json.hpp"
 #include "tarsus/shape/mass_properties.hpp"
 #include "tarsus/shape/mesh_io.hpp"
 #include "tarsus/shape/surface.hpp"
@@ -42,18 +43,6 @@ nlohmann::json mass_json(const MassProperties& mp) {
           {"mass_kg", mp.mass_kg},
           {"com_m", vec_json(mp.com_m)},
           {"inertia_kgm2", mat_json(mp.inertia_kgm2)}};
-}
-
-std::string voxels_json(const VoxelGrid& g) {
-  nlohmann::json occ = nlohmann::json::array();
-  for (int j = 0; j < g.ny(); ++j)
-    for (int k = 0; k < g.nz(); ++k)
-      for (int i = 0; i < g.nx(); ++i)
-        if (g.at(i, j, k)) occ.push_back({i, j, k});
-  nlohmann::json out = {{"dims", {g.nx(), g.ny(), g.nz()}},
-                        {"voxel_size_m", g.voxel_size_m()},
-                        {"occupied", occ}};
-  return out.dump() + "\n";
 }
 
 // Refuses an output whose folder is missing or that names the same file twice.
@@ -98,7 +87,7 @@ void run_shape(const ShapeOptions& o) {
   std::string obj_text, stl_bytes, vox_text;
   if (!o.obj.empty()) obj_text = mesh_to_obj(print_mesh);
   if (!o.stl.empty()) stl_bytes = mesh_to_stl(print_mesh);
-  if (!o.voxels.empty()) vox_text = voxels_json(vox.grid);
+  if (!o.voxels.empty()) vox_text = voxel_grid_to_json(vox.grid);
 
   // 3. Files.
   if (!o.obj.empty()) write_file_atomic(o.obj, obj_text);

@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
+#include <utility>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -198,6 +200,105 @@ TEST(Export, WritesBestLegAndGenomes) {
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("shape-target r0 g3 rank 0: fitness "), std::string::npos);
   EXPECT_TRUE(fs::exists(d / "pics" / "shape-target_r0_g3_rank0.stl"));
+}
+
+// Lowest y of an OBJ file's vertices (millimetres) and its vertex count.
+std::pair<double, int> obj_lowest_y(const fs::path& p) {
+  std::istringstream in(tarsus::read_text_file(p.string()));
+  std::string line;
+  double low = 1e300;
+  int n = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("v ", 0) != 0) continue;
+    std::istringstream v(line.substr(2));
+    double x, y, z;
+    v >> x >> y >> z;
+    low = std::min(low, y);
+    ++n;
+  }
+  return {low, n};
+}
+
+// --bracket: each mesh file also holds the print-only mounting plate above the leg's top
+// face (y < 0, 5 mm thick by default, as `tarsus shape --bracket`); the dimensions come
+// from --bracket-config, which is refused without --bracket or with a bad value (exit 2,
+// nothing written).
+TEST(Export, BracketAddsTheMountingPlate) {
+  const fs::path d = scratch("export_bracket");
+  ASSERT_EQ(run(quick(d / "run")).exit_code, 0);
+  const std::string dir = "'" + (d / "run").string() + "' --best --obj -o '";
+  ASSERT_EQ(run("export " + dir + (d / "plain").string() + "'").exit_code, 0);
+  const Result r = run("export " + dir + (d / "mount").string() + "' --bracket --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(nlohmann::json::parse(r.out)["bracket"].get<bool>());
+  const auto [plain_low, plain_n] = obj_lowest_y(d / "plain" / "shape-target_r0_g3_rank0.obj");
+  const auto [mount_low, mount_n] = obj_lowest_y(d / "mount" / "shape-target_r0_g3_rank0.obj");
+  EXPECT_GT(plain_low, -1.0);                // the leg starts at its mounting face, y = 0
+  EXPECT_NEAR(mount_low, -5.0, 1e-6);        // the plate: 5 mm above it
+  EXPECT_GT(mount_n, plain_n);
+  std::ofstream(d / "thin.toml") << "[bracket]\nthickness_mm = 3\n";
+  ASSERT_EQ(run("export " + dir + (d / "thin").string() + "' --bracket --bracket-config '" +
+                (d / "thin.toml").string() + "'").exit_code, 0);
+  EXPECT_NEAR(obj_lowest_y(d / "thin" / "shape-target_r0_g3_rank0.obj").first, -3.0, 1e-6);
+
+  const Result alone = run("export " + dir + (d / "x").string() + "' --bracket-config '" +
+                           (d / "thin.toml").string() + "'", true);
+  EXPECT_EQ(alone.exit_code, 2);
+  EXPECT_NE(alone.out.find("without --bracket"), std::string::npos) << alone.out;
+  std::ofstream(d / "bad.toml") << "[bracket]\nthickness_mm = -2\n";
+  const Result bad = run("export " + dir + (d / "y").string() + "' --bracket --bracket-config '" +
+                         (d / "bad.toml").string() + "'", true);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.out.find("thickness_mm"), std::string::npos) << bad.out;
+  EXPECT_FALSE(fs::exists(d / "x"));
+  EXPECT_FALSE(fs::exists(d / "y"));
+}
+
+// --voxels: each leg's voxels beside its mesh; `evaluate --mesh --voxels` with them gives
+// the leg's stored evaluation (the same voxels, the same surface; only the tibia's mass
+// comes from the mesh, within a few tenths of a percent of the voxels').
+TEST(Export, VoxelsBesideTheMeshEvaluateTheLegAsStored) {
+  const fs::path d = scratch("export_voxels");
+  ASSERT_EQ(run(quick(d / "run")).exit_code, 0);
+  const Result r = run("export '" + (d / "run").string() + "' --best --voxels -o '" + (d / "legs").string() +
+                       "' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(nlohmann::json::parse(r.out)["files"][0]["voxels"].get<bool>());
+  const fs::path stem = d / "legs" / "shape-target_r0_g3_rank0";
+  const std::string vox = tarsus::read_text_file(stem.string() + ".voxels.json");
+  EXPECT_NE(vox.find("\"occupied\""), std::string::npos);
+  // The same voxels as `tarsus shape --voxels` writes for the exported genome.
+  const fs::path again = d / "again.voxels.json";
+  ASSERT_EQ(run("shape '" + stem.string() + ".json' --voxels '" + again.string() + "'").exit_code, 0);
+  EXPECT_EQ(tarsus::read_text_file(again.string()), vox);
+}
+
+// The study's thin best legs, exported and evaluated again (docs/baselines.md): the STL
+// alone is voxelised at voxel centres, which soil repeat 4's one-voxel rod (93 voxels)
+// misses; the text says what to do. With its voxels, the stored fitness comes back
+// within the mesh-against-voxel mass difference, and a tip that the smoothing left
+// short of 157.5 mm (gravel repeat 0's, 155.76 mm) is no longer refused.
+TEST(Export, TheStudysThinLegsEvaluateAgainWithTheirVoxels) {
+  const fs::path d = scratch("export_thin");
+  const fs::path genomes = fs::path(TARSUS_SOURCE_DIR) / "tests/data/genomes";
+  for (const auto& [stem, stored] : {std::pair<std::string, double>{"soil_r4", 0.270626},
+                                     std::pair<std::string, double>{"gravel_r0", 0.332276}}) {
+    ASSERT_EQ(run("shape '" + (genomes / ("good_study_" + stem + ".json")).string() + "' --stl '" +
+                  (d / (stem + ".stl")).string() +
+                  "' --voxels '" + (d / (stem + ".voxels.json")).string() + "'").exit_code, 0);
+    const std::string mesh = " --mesh '" + (d / (stem + ".stl")).string() + "'";
+    const Result with = run("evaluate" + mesh + " --voxels '" + (d / (stem + ".voxels.json")).string() +
+                            "' --env soil --json");
+    ASSERT_EQ(with.exit_code, 0) << stem << with.out;
+    EXPECT_NEAR(nlohmann::json::parse(with.out)["fitness"].get<double>(), stored, 0.005 * stored) << stem;
+  }
+  const Result alone = run("evaluate --mesh '" + (d / "soil_r4.stl").string() + "' --env soil");
+  EXPECT_EQ(alone.exit_code, 0) << alone.out;
+  EXPECT_NE(alone.out.find("rejected: empty"), std::string::npos) << alone.out;
+  EXPECT_NE(alone.out.find("hint          the mesh was voxelised"), std::string::npos) << alone.out;
+  const Result short_tip = run("evaluate --mesh '" + (d / "gravel_r0.stl").string() + "' --env soil", true);
+  EXPECT_EQ(short_tip.exit_code, 2);
+  EXPECT_NE(short_tip.out.find("give its voxels too"), std::string::npos) << short_tip.out;
 }
 
 TEST(Experiment, RepeatsRunAndResumeSkipsDone) {

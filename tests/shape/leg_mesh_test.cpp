@@ -85,6 +85,11 @@ TEST(LegMesh, EnvelopeMountingFaceAndLengthAreChecked) {
       << refusal(rod(5, 160));
   EXPECT_NE(refusal(rod(0, 150)).find("field 'length': the leg reaches y = 150 mm"), std::string::npos)
       << refusal(rod(0, 150));
+  EXPECT_NE(refusal(rod(0, 150)).find("give its voxels too"), std::string::npos) << refusal(rod(0, 150));
+  // With the leg's voxels given, their own top-to-bottom check decides, not the mesh's tip.
+  LegMeshOptions with_voxels;
+  with_voxels.check_length = false;
+  EXPECT_NO_THROW(check_leg_mesh(rod(0, 155), "leg.stl", with_voxels));
   // --align translates (and says so).
   LegMeshOptions align;
   align.align = true;

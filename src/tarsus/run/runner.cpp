@@ -46,8 +46,9 @@ std::string four(int g) {
 
 void write_best_leg(const RunSpec& spec, const std::vector<evo::Individual>& pop, int generation) {
   if (spec.legs_dir.empty() || pop.empty() || !evo::is_valid(pop.front().record)) return;
-  write_leg(spec.legs_dir / (spec.legs_prefix + "gen_" + four(generation) + "_best"),
-            pop.front().genome, spec.legs_format);
+  LegFiles files;
+  files.format = spec.legs_format;
+  write_leg(spec.legs_dir / (spec.legs_prefix + "gen_" + four(generation) + "_best"), pop.front().genome, files);
 }
 
 }  // namespace
@@ -99,10 +100,12 @@ RunResult run_evolution(const RunSpec& spec, ExperimentStore& store, BatchEvalua
   if (complete) {
     store.finish_run(spec.key);
     if (!spec.legs_dir.empty()) {
+      LegFiles files;
+      files.format = spec.legs_format;
       for (std::size_t k = 0; k < pop.size(); ++k) {
         char buf[32];
         std::snprintf(buf, sizeof buf, "final_rank_%02zu", k);
-        write_leg(spec.legs_dir / (spec.legs_prefix + buf), pop[k].genome, spec.legs_format);
+        write_leg(spec.legs_dir / (spec.legs_prefix + buf), pop[k].genome, files);
       }
     }
   }

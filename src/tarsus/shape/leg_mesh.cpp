@@ -234,11 +234,12 @@ LegMesh check_leg_mesh(TriangleMesh mesh, const std::string& source, const LegMe
                      "lowest y is " + mm(b.lo.y()) + " mm; the mounting face must lie on y = 0 (± " + mm(tol) +
                          " mm; or use --align)");
   const double reach = env.y() - 0.5 * h;
-  if (b.hi.y() < reach)
+  if (opt.check_length && b.hi.y() < reach)
     throw InputError(source, "length",
                      "the leg reaches y = " + mm(b.hi.y()) + " mm; it must span the grid length (reach at least " +
                          mm(reach) + " mm, the centre of the bottom voxel layer; legs are " + mm(env.y()) +
-                         " mm long, DESIGN §2)");
+                         " mm long, DESIGN §2); a leg written by `tarsus shape` or `tarsus export`: give its "
+                         "voxels too (--voxels, from their --voxels)");
 
   if (mesh.face_count() > opt.max_faces) {
     DecimateOptions d;

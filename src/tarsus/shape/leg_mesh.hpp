@@ -23,7 +23,9 @@
 //   envelope: bounding box within the grid ± envelope_tolerance (voxels are only counted
 //     inside the grid); lowest y within ± tolerance of 0
 //     (the mounting face); lowest point (max y) at least at the centre of the bottom voxel
-//     layer (157.5 mm: every leg spans the grid length, DESIGN §2).
+//     layer (157.5 mm: every leg spans the grid length, DESIGN §2), unless check_length is
+//     off (the leg's own voxels are given: their top-to-bottom check decides; the smoothed
+//     tip of a thin leg that `tarsus shape`/`export` writes can end a few millimetres short).
 // Repairs, each with a warning: unused vertices removed; a shell that lies wholly at
 // y ≤ tolerance and above y = 0 (the print-only bracket of `tarsus shape --bracket`)
 // dropped; a mesh whose triangles all face inwards (negative volume) flipped; more than
@@ -45,6 +47,7 @@ struct LegMeshOptions {
   double envelope_tolerance_m = 0.0025;
   std::size_t max_faces = 20000;
   bool allow_self_intersection = false;
+  bool check_length = true;    // off when the leg's voxels come with it (see above)
   VoxelizeOptions grid;        // envelope = grid dimensions × voxel size
 };
 
