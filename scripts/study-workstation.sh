@@ -63,5 +63,6 @@ mv "$out/compare.json.tmp" "$out/compare.json"
 step "report → $out/index.html"
 "$tarsus" report "$run" --lanes 4 "${baselines[@]}" -o "$out"
 step "best legs → $out/best"
-"$tarsus" export "$run" --best --svg -o "$out/best"
+# Printable (the mounting plate added) and re-evaluable (the voxels they were evaluated with).
+"$tarsus" export "$run" --best --svg --bracket --voxels -o "$out/best"
 step "done: $out/index.html, $out/compare.txt, $out/best/"

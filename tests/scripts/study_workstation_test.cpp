@@ -37,7 +37,8 @@ TEST(StudyScript, WritesEveryResultAndContinuesWhenRunAgain) {
   ASSERT_EQ(first.exit_code, 0) << first.out;
   EXPECT_NE(first.out.find("4 evaluated now, 0 from the cache"), std::string::npos) << first.out;
   for (const char* f : {"index.html", "compare.txt", "compare.json", "best/soil_r0_g1_rank0.stl",
-                        "best/soil_r1_g1_rank0.svg", "best/shape-target_r1_g1_rank0.json"})
+                        "best/soil_r1_g1_rank0.svg", "best/shape-target_r1_g1_rank0.json",
+                        "best/soil_r0_g1_rank0.voxels.json"})
     EXPECT_TRUE(fs::exists(d / "report" / f)) << f;
   EXPECT_FALSE(fs::exists(d / "report" / "compare.txt.tmp"));
   // Soil's stock legs are compared (baselines/results/soil.json); shape-target has none.
