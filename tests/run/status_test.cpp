@@ -141,6 +141,7 @@ TEST(Status, ReportsEachRunAndEstimatesTheTimeLeft) {
   ASSERT_TRUE(p.remaining_s);
   EXPECT_DOUBLE_EQ(*p.remaining_s, (10.0 + 150.0) / 2);
   EXPECT_NE(to_text(p, "RUN").find("~1m20s left at 2 runs at a time"), std::string::npos) << to_text(p, "RUN");
+  EXPECT_NE(to_text(p, "RUN").find("time the machine gave to other work"), std::string::npos) << to_text(p, "RUN");
 }
 
 // Before an environment's first generation is stored, its time per evaluation is the

@@ -231,6 +231,8 @@ std::string to_text(const ExperimentProgress& p, const std::string& dir_label) {
     o << buf;
   }
   o << footnote;
+  o << "  (per evaluation: the wall time of its stored generations per individual, at the experiment's\n"
+       "   concurrency; time the machine gave to other work in those generations is counted in it)\n";
   const int done = p.evaluations + p.pending;
   std::snprintf(buf, sizeof buf, "%d of %d evaluations (%.0f %%)", done, p.planned,
                 p.planned > 0 ? 100.0 * done / p.planned : 0.0);
