@@ -275,7 +275,7 @@ TEST(Export, VoxelsBesideTheMeshEvaluateTheLegAsStored) {
 
 // The study's thin best legs, exported and evaluated again (docs/baselines.md): the STL
 // alone is voxelised at voxel centres, which soil repeat 4's one-voxel rod (93 voxels)
-// misses; the text says what to do. With its voxels, the stored fitness comes back
+// misses; the text says what to do. With its voxels, its genome's soil fitness comes back
 // within the mesh-against-voxel mass difference, and a tip that the smoothing left
 // short of 157.5 mm (gravel repeat 0's, 155.76 mm) is no longer refused.
 TEST(Export, TheStudysThinLegsEvaluateAgainWithTheirVoxels) {
