@@ -36,8 +36,9 @@ CREATE TABLE cross_evaluations(
 INSERT INTO meta VALUES('config_toml',replace('# The exact configuration of this run, written by tarsus.\n\n[provenance]\ntarsus_version = ''0.1.0''\ngenome_format = 1\nstore_schema = 1\n\n[run]\nseed = 1\nenv = ''soil''\nthreads = 0\n\n[ga]\npopulation = 20\nchildren = 20\ngenerations = 15\ntournament_size = 4\ncrossover_probability = 1.0\ncoordinate_mutation_probability = 1.0\nmutation_sigma_fraction = 0.1\np_thickness = 0.2\np_control_point = 0.2\np_spline = 0.1\n\n[genome]\nmin_splines = 5\nmax_splines = 10\nmin_control_points = 3\nmax_control_points = 8\nmin_thickness = 1\nmax_thickness = 3\nx_max = 16.0\ny_max = 32.0\nz_max = 16.0\n\n[output]\ndir = ''runs/study-workstation''\nlegs = ''best''\nlegs_format = ''stl''\n\n[experiment]\nrepeats = 5\nenvironments = [''soil'', ''gravel'', ''fluid'']\n\n[env]\n\n[gait]\n\n[robot]\n','\n',char(10)));
 INSERT INTO meta VALUES('kind','experiment');
 INSERT INTO meta VALUES('store_schema','1');
-INSERT INTO runs VALUES('fluid',0,1,15,'running');
+INSERT INTO runs VALUES('fluid',0,1,15,'done');
 INSERT INTO runs VALUES('fluid',1,2,15,'running');
+INSERT INTO runs VALUES('fluid',2,3,15,'running');
 INSERT INTO runs VALUES('gravel',0,1,15,'done');
 INSERT INTO runs VALUES('gravel',1,2,15,'done');
 INSERT INTO runs VALUES('gravel',2,3,15,'done');
