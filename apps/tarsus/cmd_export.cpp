@@ -41,11 +41,7 @@ void run_export(const ExportOptions& o) {
     throw InputError(o.run_dir, "", "is not a run directory (no experiment.sqlite)");
   if (o.stl && o.obj) throw InputError("--obj", "", "give either --stl or --obj, not both");
   const std::string format = o.obj ? "obj" : "stl";
-  if (!o.bracket_config.empty() && !o.bracket)
-    throw InputError("--bracket-config", "", "given without --bracket");
-  BracketParams bracket;
-  if (!o.bracket_config.empty())
-    bracket = bracket_params_from_toml(read_text_file(o.bracket_config), o.bracket_config);
+  const std::optional<BracketParams> bracket = bracket_option(o.bracket, o.bracket_config);
   run::ExperimentStore store(dir.store_path().string(), run::Database::ReadOnly{});
   const run::ReadSnapshot snapshot(store.db());
   // Validate everything before writing anything.
@@ -99,7 +95,7 @@ void run_export(const ExportOptions& o) {
       leg_files.format = format;
       leg_files.voxels = o.voxels;
       if (o.svg) leg_files.svg_title = title;
-      if (o.bracket) leg_files.bracket = bracket;
+      leg_files.bracket = bracket;
       const bool mesh = run::write_leg(fs::path(o.out) / stem, ind.genome, leg_files);
       files.push_back({{"stem", stem}, {"mesh", mesh}, {"svg", o.svg && mesh}, {"voxels", o.voxels && mesh},
                        {"valid", evo::is_valid(ind.record)},

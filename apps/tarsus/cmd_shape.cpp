@@ -66,11 +66,7 @@ void run_shape(const ShapeOptions& o) {
   // 1. Inputs.
   const std::string source = o.genome == "-" ? "<stdin>" : o.genome;
   const Genome genome = genome_from_json(read_text_file(o.genome), source);
-  BracketParams bracket;
-  if (!o.bracket_config.empty())
-    bracket = bracket_params_from_toml(read_text_file(o.bracket_config), o.bracket_config);
-  if (!o.bracket_config.empty() && !o.bracket)
-    throw InputError("--bracket-config", "", "given without --bracket");
+  const std::optional<BracketParams> bracket = bracket_option(o.bracket, o.bracket_config);
   check_outputs({{"--obj", o.obj}, {"--stl", o.stl}, {"--voxels", o.voxels}});
 
   // 2. Everything computed.
@@ -78,12 +74,7 @@ void run_shape(const ShapeOptions& o) {
   const SurfaceResult surf = build_surface(vox.grid);
   const MassProperties mp_vox = mass_properties(vox.grid);
   const MassProperties mp_mesh = mass_properties(surf.mesh);
-  TriangleMesh print_mesh = surf.mesh;
-  if (o.bracket) {
-    const double cx = 0.5 * vox.grid.nx() * vox.grid.voxel_size_m();
-    const double cz = 0.5 * vox.grid.nz() * vox.grid.voxel_size_m();
-    print_mesh = merge_meshes(print_mesh, make_bracket(bracket, cx, cz));
-  }
+  const TriangleMesh print_mesh = bracket ? with_bracket(surf.mesh, *bracket, vox.grid) : surf.mesh;
   std::string obj_text, stl_bytes, vox_text;
   if (!o.obj.empty()) obj_text = mesh_to_obj(print_mesh);
   if (!o.stl.empty()) stl_bytes = mesh_to_stl(print_mesh);

@@ -7,6 +7,9 @@
 #include <utility>
 #include <vector>
 
+#include "tarsus/core/error.hpp"
+#include "tarsus/core/file_io.hpp"
+
 namespace tarsus::cli {
 
 namespace {
@@ -48,6 +51,14 @@ std::optional<std::vector<double>> parse_number_list(const std::string& text) {
     out.push_back(x);
   }
   return out;
+}
+
+std::optional<BracketParams> bracket_option(bool bracket, const std::string& bracket_config) {
+  BracketParams params;
+  if (!bracket_config.empty()) params = bracket_params_from_toml(read_text_file(bracket_config), bracket_config);
+  if (!bracket_config.empty() && !bracket) throw InputError("--bracket-config", "", "given without --bracket");
+  if (!bracket) return std::nullopt;
+  return params;
 }
 
 }  // namespace tarsus::cli

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "tarsus/shape/bracket.hpp"
+
 namespace tarsus::cli {
 
 using CommandSetup = std::function<void(CLI::App& app)>;
@@ -27,6 +29,11 @@ void progress_line(const std::string& line);
 // or not a whole finite number, or the text ends in a comma. Callers check count and range
 // and throw their own InputError.
 std::optional<std::vector<double>> parse_number_list(const std::string& text);
+
+// --bracket and --bracket-config (`tarsus shape`, `tarsus export`): none without --bracket;
+// with it the dimensions of the config file (checked) or the built-in ones. InputError when
+// the file is bad, or when it is given without --bracket.
+std::optional<BracketParams> bracket_option(bool bracket, const std::string& bracket_config);
 
 }  // namespace tarsus::cli
 

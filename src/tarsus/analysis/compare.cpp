@@ -127,8 +127,7 @@ std::string unfinished_note(const FitnessCurves& c) {
   s << c.env << ": " << c.unfinished.size() << " unfinished, their last stored generation taken as final:";
   for (std::size_t k = 0; k < c.unfinished.size(); ++k) {
     const auto& u = c.unfinished[k];
-    s << (k ? ", " : " ") << u.label << " at " << u.generation;
-    if (u.of >= 0) s << "/" << u.of;
+    s << (k ? ", " : " ") << label_at_generation(u.label, u.generation, u.of);
   }
   return s.str();
 }

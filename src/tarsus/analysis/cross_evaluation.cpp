@@ -107,9 +107,7 @@ CrossTable cross_evaluate(const ExperimentData& data, const ObjectiveLookup& loo
     const RepeatData& r = data.repeats[i];
     if (legs == CrossLegs::kFinishedRuns && !r.finished) {
       included[i] = false;
-      std::string at = r.label() + " at " + std::to_string(r.last_generation);
-      if (r.generations_target >= 0) at += "/" + std::to_string(r.generations_target);
-      t.left_out.push_back(at);
+      t.left_out.push_back(label_at_generation(r.label(), r.last_generation, r.generations_target));
     }
   }
   const std::size_t ne = t.environments.size();

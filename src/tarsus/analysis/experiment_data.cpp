@@ -25,6 +25,12 @@ std::string RepeatData::label() const {
   return s;
 }
 
+std::string label_at_generation(const std::string& label, int generation, int of) {
+  std::string s = label + " at " + std::to_string(generation);
+  if (of >= 0) s += "/" + std::to_string(of);
+  return s;
+}
+
 std::vector<int> ExperimentData::of_env(const std::string& env) const {
   std::vector<int> out;
   for (std::size_t i = 0; i < repeats.size(); ++i)

@@ -38,6 +38,10 @@ struct ExperimentData {
   std::vector<int> of_env(const std::string& env) const;  // indices into repeats
 };
 
+// "soil r0 at 3/15": an unfinished repeat's label, its last stored generation and its
+// target (" at 3" when the target is unknown, of < 0).
+std::string label_at_generation(const std::string& label, int generation, int of);
+
 // Throws InputError when a directory has no store or no stored generation at all.
 ExperimentData load_experiment(const std::vector<std::string>& run_dirs);
 

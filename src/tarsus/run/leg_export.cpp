@@ -19,10 +19,7 @@ bool write_leg(const std::filesystem::path& base, const Genome& genome, const Le
     p += ext;
     return p;
   };
-  const TriangleMesh print_mesh =
-      files.bracket ? merge_meshes(s.mesh, make_bracket(*files.bracket, 0.5 * v.grid.nx() * v.grid.voxel_size_m(),
-                                                        0.5 * v.grid.nz() * v.grid.voxel_size_m()))
-                    : s.mesh;
+  const TriangleMesh print_mesh = files.bracket ? with_bracket(s.mesh, *files.bracket, v.grid) : s.mesh;
   if (files.format == "obj")
     write_obj(beside(".obj"), print_mesh);
   else

@@ -15,7 +15,7 @@ namespace tarsus::run {
 // What write_leg writes beside the mesh file.
 struct LegFiles {
   std::string format = "stl";            // "stl" or "obj"
-  // Also the same surface drawn as an SVG picture (front and side views,
+  // Also the same surface drawn as an SVG picture (front, side and oblique views,
   // shape/mesh_svg.hpp) at path_without_extension + ".svg", titled so; the leg alone.
   std::optional<std::string> svg_title;
   // The mesh file also holds the bracket plate, centred on the grid's top face.

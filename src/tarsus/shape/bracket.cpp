@@ -192,4 +192,8 @@ TriangleMesh merge_meshes(const TriangleMesh& a, const TriangleMesh& b) {
   return out;
 }
 
+TriangleMesh with_bracket(const TriangleMesh& leg, const BracketParams& p, const VoxelGrid& grid) {
+  return merge_meshes(leg, make_bracket(p, 0.5 * grid.nx() * grid.voxel_size_m(), 0.5 * grid.nz() * grid.voxel_size_m()));
+}
+
 }  // namespace tarsus

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "tarsus/shape/mesh.hpp"
+#include "tarsus/shape/voxel_grid.hpp"
 
 namespace tarsus {
 
@@ -37,5 +38,9 @@ TriangleMesh make_bracket(const BracketParams& p, double centre_x_m, double cent
 
 // Concatenates two meshes (separate shells in one mesh).
 TriangleMesh merge_meshes(const TriangleMesh& a, const TriangleMesh& b);
+
+// The print file's mesh: the leg plus the plate centred on its grid's top face (the x and
+// z centre of the grid), as `tarsus shape --bracket` and `tarsus export --bracket` write it.
+TriangleMesh with_bracket(const TriangleMesh& leg, const BracketParams& p, const VoxelGrid& grid);
 
 }  // namespace tarsus
