@@ -387,7 +387,11 @@ std::string fitness_svg(const FitnessCurves& c, const std::string& title) {
     ax.line(s, x, means(*series[k]), kMetrics[k].second, 2);
     items.emplace_back(std::string(kMetrics[k].first) + " ± SE", kMetrics[k].second);
   }
-  if (c.convergence_generation >= 0 && !c.generation.empty()) {
+  // A curve still moving at its last generation has no convergence point to mark: the
+  // legend says so instead (as the text's "15 (still improving)" and the report's title).
+  if (still_improving(c)) {
+    items.emplace_back("still improving at g " + std::to_string(c.convergence_generation), "#999999");
+  } else if (c.convergence_generation >= 0 && !c.generation.empty()) {
     const double g = c.convergence_generation;
     s << "<path d=\"M" << px(ax.X(g)) << "," << px(ax.Y(b)) << " L" << px(ax.X(g)) << ","
       << px(ax.Y(a)) << "\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n";
