@@ -1,4 +1,4 @@
-// tarsus compare RUN_DIR... [--threads T] [--lanes N] [--baseline F.json]... [--json]
+// tarsus compare RUN_DIR... [--threads T] [--lanes N] [--finished] [--baseline F.json]... [--json]
 // The experiment summary (analysis/compare.hpp): fitness and convergence per environment,
 // Mann-Whitney tests between environments, the cross-evaluation table, voxel and
 // Reeb-graph similarity.
@@ -20,6 +20,7 @@ struct CompareOptions {
   std::vector<std::string> baselines;
   int threads = 0;
   int lanes = 0;
+  bool finished = false;
   bool json = false;
 };
 
@@ -35,6 +36,9 @@ void setup_compare(CLI::App& app) {
                   "Also the cross table with every gravel leg, the diagonal's too, re-evaluated as the mean "
                   "of N lanes (as `tarsus cross --lanes N`)")
       ->type_name("N");
+  sub->add_flag("--finished", o->finished,
+                "Cross tables: only the legs of finished runs (as `tarsus cross --finished`; the runs still "
+                "going on are left out and named)");
   sub->add_option("--baseline", o->baselines,
                   "Stock-leg results (`tarsus baseline --env E --out F.json`): evolved best vs best stock leg")
       ->type_name("F.json");
@@ -44,7 +48,8 @@ void setup_compare(CLI::App& app) {
     for (const auto& f : o->baselines) sets.push_back(analysis::read_baseline_file(f));
     const auto data = analysis::load_experiment(o->run_dirs);
     auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads, {}, o->lanes,
-                               progress_line);
+                               progress_line,
+                               o->finished ? analysis::CrossLegs::kFinishedRuns : analysis::CrossLegs::kAllRuns);
     c.baselines = analysis::compare_with_baselines(data, sets, c.cross_lanes);
     print(o->json ? analysis::to_json(c).dump(2) + "\n" : analysis::to_text(c));
   });

@@ -1,4 +1,4 @@
-// tarsus report RUN_DIR... -o DIR [--threads T] [--lanes N] [--baseline F.json]... [--json]
+// tarsus report RUN_DIR... -o DIR [--threads T] [--lanes N] [--finished] [--baseline F.json]... [--json]
 // A self-contained HTML report (analysis/report.hpp, docs/report.md): fitness plots with
 // standard-error bands, the cross-evaluation and morphology tables, a three.js viewer of
 // the best legs. Open DIR/index.html in a browser; no network needed.
@@ -23,6 +23,7 @@ struct ReportOptions {
   std::vector<std::string> baselines;
   int threads = 0;
   int lanes = 0;
+  bool finished = false;
   bool json = false;
 };
 
@@ -39,6 +40,9 @@ void setup_report(CLI::App& app) {
                   "Also the cross table with every gravel leg, the diagonal's too, re-evaluated as the mean "
                   "of N lanes (as `tarsus cross --lanes N`)")
       ->type_name("N");
+  sub->add_flag("--finished", o->finished,
+                "Cross tables: only the legs of finished runs (as `tarsus cross --finished`; the runs still "
+                "going on are left out and named)");
   sub->add_option("--baseline", o->baselines,
                   "Stock-leg results (`tarsus baseline --env E --out F.json`): evolved best vs best stock leg")
       ->type_name("F.json");
@@ -49,7 +53,8 @@ void setup_report(CLI::App& app) {
     for (const auto& f : o->baselines) sets.push_back(analysis::read_baseline_file(f));
     const auto data = analysis::load_experiment(o->run_dirs);
     auto c = analysis::compare(data, analysis::builtin_objective_lookup(), o->threads, {}, o->lanes,
-                               progress_line);
+                               progress_line,
+                               o->finished ? analysis::CrossLegs::kFinishedRuns : analysis::CrossLegs::kAllRuns);
     c.baselines = analysis::compare_with_baselines(data, sets, c.cross_lanes);
     const int files = analysis::write_report(c, data, o->out, analysis::default_web_dir());
     const std::string index = o->out + "/index.html";

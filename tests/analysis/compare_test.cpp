@@ -7,6 +7,7 @@
 #include "test_runs.hpp"
 #include "tarsus/analysis/json_util.hpp"
 #include "tarsus/core/error.hpp"
+#include "tarsus/run/sqlite.hpp"
 
 namespace {
 
@@ -159,6 +160,43 @@ TEST(Compare, LanesAddTheLanesTableWhenAnEnvironmentHasLanes) {
   const fs::path plain = fs::temp_directory_path() / "tarsus_analysis_compare_lanes_plain";
   toy::write_toy_run(plain, {"a", "b"}, 2);
   EXPECT_FALSE(compare(load_experiment({plain.string()}), lookup, 1, {}, 4).cross_lanes.has_value());
+}
+
+// --finished: while runs still go on, both cross tables evaluate only the finished runs'
+// legs and name the others; the fitness curves still read every run. The full comparison
+// later evaluates only the legs that were left out.
+TEST(Compare, FinishedEvaluatesOnlyTheFinishedRunsLegsInBothCrossTables) {
+  const fs::path dir = fs::temp_directory_path() / "tarsus_analysis_compare_finished";
+  toy::write_toy_run(dir, {"a", "gravel"}, 3);
+  {
+    tarsus::run::Database db((dir / "experiment.sqlite").string(), false);
+    db.exec("UPDATE runs SET status = 'running' WHERE env = 'gravel' AND repeat = 2");
+  }
+  int calls = 0;
+  ObjectiveLookup lookup = [&calls](const std::string& env, const std::string&, const std::string&) {
+    return tarsus::run::ObjectiveFactory([&calls, env] { return std::make_unique<toy::ToyObjective>(env, &calls); });
+  };
+  const ExperimentData data = load_experiment({dir.string()});
+  const Comparison part = compare(data, lookup, 1, {}, 4, {}, CrossLegs::kFinishedRuns);
+  // As evolved: a's 3 legs in gravel, gravel's 2 finished legs in a; on 4 lanes the
+  // gravel column again, diagonal included (3 + 2), and a's column from the cache.
+  EXPECT_EQ(calls, 5 + 5);
+  ASSERT_TRUE(part.cross_lanes.has_value());
+  for (const CrossTable* t : {&part.cross, &*part.cross_lanes}) {
+    ASSERT_EQ(t->left_out.size(), 1u);
+    EXPECT_EQ(t->left_out[0].rfind("gravel r2 at ", 0), 0u) << t->left_out[0];
+    ASSERT_EQ(t->environments[0], "gravel");
+    EXPECT_EQ(t->cells[0][0].fitness.size(), 2u);  // gravel's row: its finished repeats
+    EXPECT_EQ(t->cells[0][1].fitness.size(), 2u);
+    EXPECT_EQ(t->cells[1][0].fitness.size(), 3u);
+  }
+  EXPECT_EQ(part.curves[0].final_best.n, 3);  // the curves: every run, r2 as unfinished
+  EXPECT_NE(to_text(part).find("left out, unfinished: gravel r2 at "), std::string::npos) << to_text(part);
+
+  const Comparison full = compare(data, lookup, 1, {}, 4);
+  EXPECT_EQ(calls, 10 + 1 + 1);  // gravel r2 in a, as evolved and on lanes
+  EXPECT_TRUE(full.cross.left_out.empty());
+  EXPECT_EQ(full.cross_lanes->cells[0][0].fitness.size(), 3u);
 }
 
 }  // namespace

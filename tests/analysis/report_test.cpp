@@ -6,6 +6,7 @@
 #include "test_runs.hpp"
 #include "tarsus/analysis/html_util.hpp"
 #include "tarsus/core/error.hpp"
+#include "tarsus/run/sqlite.hpp"
 #include "tarsus/core/file_io.hpp"
 
 namespace {
@@ -66,6 +67,18 @@ TEST(Report, ShowsTheLanesTableWhenThereIsOne) {
   EXPECT_EQ(report_html(compare(data, lookup, 1), data, tpl), "[]");
   const std::string page = report_html(compare(data, lookup, 1, {}, 4), data, "{{DATA}}");
   EXPECT_TRUE(nlohmann::json::parse(page)["cross_lanes"].is_object());
+  // --finished: the cross tables name the runs they left out.
+  {
+    tarsus::run::Database db((dir / "experiment.sqlite").string(), false);
+    db.exec("UPDATE runs SET status = 'running' WHERE env = 'gravel' AND repeat = 1");
+  }
+  const ExperimentData running = load_experiment({dir.string()});
+  const Comparison part = compare(running, lookup, 1, {}, 4, {}, CrossLegs::kFinishedRuns);
+  for (const char* placeholder : {"{{CROSS_TABLE}}", "{{CROSS_LANES_TABLE}}"})
+    EXPECT_NE(report_html(part, running, placeholder).find("Finished runs only (--finished); left out, unfinished: gravel r1 at "),
+              std::string::npos)
+        << placeholder;
+  EXPECT_EQ(report_html(compare(running, lookup, 1, {}, 4), running, "{{CROSS_TABLE}}").find("left out"), std::string::npos);
   // Claim 3's test under the voxel counts.
   EXPECT_NE(report_html(compare(data, lookup, 1), data, "{{VOXEL_COUNTS}}").find("Mann–Whitney U of the voxel counts"),
             std::string::npos);

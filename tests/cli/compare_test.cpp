@@ -29,6 +29,19 @@ TEST(Compare, JsonSummary) {
   EXPECT_NE(text.out.find("converged"), std::string::npos);
 }
 
+// --finished reaches both commands' cross tables (with every run finished: nothing left
+// out; unfinished runs left out: tests/analysis/compare_test.cpp, report_test.cpp).
+TEST(Compare, FinishedWithEveryRunFinishedLeavesNothingOut) {
+  const fs::path d = scratch("compare_finished");
+  const fs::path a = small_run(d, "a", 1), b = small_run(d, "b", 2);
+  const std::string dirs = "'" + a.string() + "' '" + b.string() + "'";
+  const Result r = run("compare " + dirs + " --finished --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["cross"]["left_out"], nlohmann::json::array());
+  const Result rep = run("report " + dirs + " --finished -o '" + (d / "report").string() + "'");
+  EXPECT_EQ(rep.exit_code, 0) << rep.out;
+}
+
 TEST(Compare, BadDirectoryExits2) { EXPECT_EQ(run("compare /nonexistent/run").exit_code, 2); }
 
 }  // namespace

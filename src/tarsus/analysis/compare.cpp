@@ -89,16 +89,16 @@ std::vector<EnvironmentTest> final_fitness_tests(const ExperimentData& data) {
 }
 
 Comparison compare(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
-                   const MorphologyOptions& opt, int lanes, const CrossProgressFn& progress) {
+                   const MorphologyOptions& opt, int lanes, const CrossProgressFn& progress, CrossLegs legs) {
   check_lanes_option(lanes);
   Comparison c;
   c.environments = data.environments;
   c.curves = fitness_curves(data);
   c.tests = final_fitness_tests(data);
-  c.cross = cross_evaluate(data, lookup, threads, 0, progress);
+  c.cross = cross_evaluate(data, lookup, threads, 0, progress, legs);
   if (lanes >= 2 && std::any_of(data.environments.begin(), data.environments.end(),
                                 [](const std::string& e) { return has_lanes(e); }))
-    c.cross_lanes = cross_evaluate(data, lookup, threads, lanes, progress);
+    c.cross_lanes = cross_evaluate(data, lookup, threads, lanes, progress, legs);
   c.morphology = analyse_morphology(data, opt);
   return c;
 }

@@ -75,8 +75,12 @@ struct Comparison {
 
 // lanes: 0 or 1, the as-evolved table only; 2 … kMaxLanes, also cross_lanes (InputError
 // "--lanes" out of range, before any evaluation). progress: the cross-evaluations' lines.
+// legs: whose best legs both cross tables evaluate (kFinishedRuns: `compare --finished`,
+// nothing spent on the legs of runs still going on; the rest of the comparison reads every
+// run, and names the unfinished ones).
 Comparison compare(const ExperimentData& data, const ObjectiveLookup& lookup, int threads,
-                   const MorphologyOptions& opt = {}, int lanes = 0, const CrossProgressFn& progress = {});
+                   const MorphologyOptions& opt = {}, int lanes = 0, const CrossProgressFn& progress = {},
+                   CrossLegs legs = CrossLegs::kAllRuns);
 
 nlohmann::json to_json(const FitnessCurves& c);
 nlohmann::json to_json(const Comparison& c);

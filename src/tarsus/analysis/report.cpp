@@ -70,6 +70,11 @@ std::string cross_table_html(const CrossTable& t) {
     if (t.lanes[e] > 1)
       s << "<p><small>" << esc(t.environments[e]) << ": every leg, the diagonal's included, re-evaluated as the mean of "
         << t.lanes[e] << " lanes</small></p>";
+  if (!t.left_out.empty()) {
+    s << "<p class=\"note\">Finished runs only (--finished); left out, unfinished:";
+    for (std::size_t k = 0; k < t.left_out.size(); ++k) s << (k ? ", " : " ") << esc(t.left_out[k]);
+    s << ".</p>";
+  }
   return s.str();
 }
 
