@@ -46,6 +46,11 @@ nlohmann::json to_json(const run::ExperimentProgress& p) {
                     {"wall_per_evaluation_from", !e.wall_per_evaluation_s ? nlohmann::json(nullptr)
                                                  : e.provisional ? nlohmann::json("pending")
                                                                  : nlohmann::json("generations")},
+                    {"cpu_per_evaluation_s", optional_json(e.cpu_per_evaluation_s)},
+                    {"cpu_evaluations", e.cpu_from},
+                    {"estimate_from", e.cpu_per_evaluation_s   ? nlohmann::json("processor")
+                                      : e.wall_per_evaluation_s ? nlohmann::json("wall")
+                                                                : nlohmann::json(nullptr)},
                     {"remaining_run_time_s", optional_json(e.remaining_s)}});
   return {{"kind", p.experiment ? "experiment" : "evolve"},
           {"runs", runs},

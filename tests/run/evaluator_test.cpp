@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -50,6 +51,45 @@ TEST(Evaluator, ExceptionsAndNonFiniteBecomeRejections) {
   EXPECT_EQ(out[1].reject_reason, "boom: even spline count");
   EXPECT_TRUE(std::isinf(out[1].fitness));
   EXPECT_EQ(out[2].reject_kind, "non_finite");
+}
+
+// Busy for about `busy_s` of processor time, then asleep for `sleep_s`.
+class BusyThenSleepingObjective : public Objective {
+ public:
+  BusyThenSleepingObjective(double busy_s, double sleep_s) : busy_s_(busy_s), sleep_s_(sleep_s) {}
+  EvaluationRecord evaluate(const Genome&, const EvalContext&) const override {
+    timespec t0{}, t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+    volatile double x = 0.0;
+    do {
+      for (int i = 0; i < 10000; ++i) x = x + 1e-9 * i;
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    } while (static_cast<double>(t.tv_sec - t0.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec - t0.tv_nsec) <
+             busy_s_);
+    std::this_thread::sleep_for(std::chrono::duration<double>(sleep_s_));
+    EvaluationRecord r;
+    r.fitness = 1.0;
+    return r;
+  }
+  bool thread_safe() const override { return true; }
+
+ private:
+  double busy_s_, sleep_s_;
+};
+
+// Each record carries the processor time of the thread that evaluated it: the busy part
+// counts, the time spent waiting (asleep here; descheduled for other work on a busy
+// machine) does not. Margins are wide: this checks which clock, not how fast.
+TEST(Evaluator, RecordsCarryTheEvaluationsProcessorTime) {
+  const Genome g = genomes(1, 4)[0];
+  for (int threads : {1, 2}) {
+    Evaluator ev([] { return std::make_unique<BusyThenSleepingObjective>(0.15, 0.4); }, threads);
+    const auto out = ev.evaluate({{&g, {1, 0, 1, 0}}, {&g, {1, 0, 1, 1}}});
+    for (const auto& r : out) {
+      EXPECT_GE(r.time_cpu_s, 0.15) << threads;
+      EXPECT_LT(r.time_cpu_s, 0.15 + 0.3) << threads;  // not the 0.4 s asleep
+    }
+  }
 }
 
 TEST(Evaluator, SameResultsWhateverTheThreadCount) {

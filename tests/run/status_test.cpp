@@ -144,6 +144,51 @@ TEST(Status, ReportsEachRunAndEstimatesTheTimeLeft) {
   EXPECT_NE(to_text(p, "RUN").find("time the machine gave to other work"), std::string::npos) << to_text(p, "RUN");
 }
 
+// Where evaluations carry their processor time, the estimate uses it: a generation whose
+// wall time other work stretched does not stretch the estimate. Below kMinProcessorTimes
+// evaluations with one, the wall time is used as before.
+TEST(Status, ProcessorTimesGiveTheEstimateWhereEnoughEvaluationsCarryOne) {
+  RunConfig c = small_config();
+  c.environments = {"soil"};
+  c.threads = 1;
+  c.ga.generations = 10;
+  const RunDirectory dir = fresh_dir("cpu", c);
+  const RunKey k{"soil", 0};
+  auto stored = [&](int first, int end, double cpu_s) {
+    ExperimentStore s(dir.store_path().string());
+    s.set_meta("kind", "experiment");
+    if (!s.run_status(k)) s.begin_run(k, 1, 10);
+    for (int g = first; g < end; ++g) {
+      auto b = batch(g, 3 * g);
+      for (auto& i : b) i.record.time_cpu_s = cpu_s;
+      // 3 evaluations of cpu_s each, in 30 s of wall time: the machine was busy elsewhere
+      s.write_generation(k, g, b, std::vector<bool>(3, false), b, evo::compute_stats(b, g), 30.0);
+    }
+  };
+  stored(0, 3, 4.0);  // 9 evaluations with a processor time: not enough
+  ExperimentProgress p = experiment_progress(dir, "RUN_DIR", 1);
+  ASSERT_EQ(p.environments.size(), 1u);
+  EXPECT_EQ(p.environments[0].cpu_from, 9);
+  EXPECT_FALSE(p.environments[0].cpu_per_evaluation_s);
+  ASSERT_TRUE(p.runs[0].remaining_s);
+  EXPECT_DOUBLE_EQ(*p.runs[0].remaining_s, (33 - 9) * 10.0);  // wall: 90 s / 9
+  stored(3, 4, 4.0);  // 12
+  p = experiment_progress(dir, "RUN_DIR", 1);
+  EXPECT_EQ(p.environments[0].cpu_from, 12);
+  ASSERT_TRUE(p.environments[0].cpu_per_evaluation_s);
+  EXPECT_DOUBLE_EQ(*p.environments[0].cpu_per_evaluation_s, 4.0);
+  ASSERT_TRUE(p.environments[0].wall_per_evaluation_s);
+  EXPECT_DOUBLE_EQ(*p.environments[0].wall_per_evaluation_s, 10.0);
+  ASSERT_TRUE(p.runs[0].remaining_s);
+  EXPECT_DOUBLE_EQ(*p.runs[0].remaining_s, (33 - 12) * 4.0);
+  const std::string text = to_text(p, "RUN");
+  EXPECT_NE(text.find("4.0 s cpu"), std::string::npos) << text;
+  EXPECT_NE(text.find("cpu soil: from the processor time of its 12 computed evaluations that carry one; the wall "
+                      "time of its stored generations gives 10.0 s"),
+            std::string::npos)
+      << text;
+}
+
 // Before an environment's first generation is stored, its time per evaluation is the
 // mean time of the evaluations it has stored so far, marked as provisional.
 TEST(Status, PendingEvaluationsEstimateAnEnvironmentBeforeItsFirstGeneration) {

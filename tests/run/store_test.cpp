@@ -94,6 +94,40 @@ TEST(Store, WritesAndReloadsAGeneration) {
 
 // The analysis commands read a store while the experiment writes it: a read-only
 // connection sees each generation the writer commits, and cannot write itself.
+// The evaluations' processor times are stored with them, stored and pending. A store
+// written by an older build, without the column, reads them as 0 read-only and gains the
+// column when opened read-write.
+TEST(Store, KeepsTheProcessorTimesAndUpgradesAStoreWithoutThem) {
+  const std::string path = temp_db("cpu");
+  const RunKey key{"soil", 0};
+  std::vector<evo::Individual> gen0 = {make(0, 3.0, true), make(1, 1.5, true), make(2, 2.0, true)};
+  for (std::size_t i = 0; i < gen0.size(); ++i) gen0[i].record.time_cpu_s = 10.0 + static_cast<double>(i);
+  {
+    ExperimentStore s(path);
+    s.begin_run(key, 42, 2);
+    s.write_generation(key, 0, gen0, {}, gen0, evo::compute_stats(gen0, 0), 0.5);
+    s.write_pending(key, 1, "{}", gen0[0].record);
+    const auto all = s.load_individuals(key);
+    ASSERT_EQ(all.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(all[i].individual.record.time_cpu_s, 10.0 + i);
+    EXPECT_EQ(s.load_population(key, 0)[0].record.time_cpu_s, 10.0);
+    EXPECT_EQ(s.load_pending(key, 1).at(0).second.time_cpu_s, 10.0);
+    // As an older build left it: no such column.
+    s.db().exec("ALTER TABLE individuals DROP COLUMN time_cpu_s; ALTER TABLE pending DROP COLUMN time_cpu_s;");
+  }
+  {
+    ExperimentStore old(path, Database::ReadOnly{});
+    EXPECT_FALSE(old.db().has_column("individuals", "time_cpu_s"));
+    EXPECT_EQ(old.load_individuals(key).at(0).individual.record.time_cpu_s, 0.0);
+    EXPECT_EQ(old.load_population(key, 0).at(0).record.time_cpu_s, 0.0);
+    EXPECT_EQ(old.load_pending(key, 1).at(0).second.time_cpu_s, 0.0);
+  }
+  ExperimentStore upgraded(path);
+  EXPECT_TRUE(upgraded.db().has_column("individuals", "time_cpu_s"));
+  EXPECT_TRUE(upgraded.db().has_column("pending", "time_cpu_s"));
+  EXPECT_EQ(upgraded.load_individuals(key).at(1).individual.record.time_cpu_s, 0.0);  // NULL: unknown
+}
+
 TEST(Store, ReadOnlyConnectionReadsBesideTheWriterAndWritesNothing) {
   const std::string path = temp_db("readonly");
   const RunKey key{"soil", 0};

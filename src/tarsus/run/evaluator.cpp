@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <utility>
 
@@ -9,7 +10,18 @@
 
 namespace tarsus::run {
 
+namespace {
+// This thread's processor time. An evaluation's OpenMP loops run on this thread too (as
+// the team's master), so on an otherwise idle machine it is the evaluation's wall time.
+double thread_cpu_s() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return 0.0;
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
+
 EvaluationRecord Evaluator::evaluate_one(const Objective& objective, const EvalRequest& request) {
+  const double cpu0 = thread_cpu_s();
   EvaluationRecord r;
   try {
     r = objective.evaluate(*request.genome, request.context);
@@ -30,6 +42,7 @@ EvaluationRecord Evaluator::evaluate_one(const Objective& objective, const EvalR
     r.reject_reason = "the objective returned a non-finite fitness";
   }
   if (!r.ok()) r.fitness = std::numeric_limits<double>::infinity();
+  r.time_cpu_s = thread_cpu_s() - cpu0;
   return r;
 }
 

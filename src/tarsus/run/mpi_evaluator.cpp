@@ -127,7 +127,8 @@ std::string encode_result(const WorkerResult& r) {
               {"record", record_to_json(r.record)},
               {"time_shape_s", r.record.time_shape_s},
               {"time_fea_s", r.record.time_fea_s},
-              {"time_sim_s", r.record.time_sim_s}}
+              {"time_sim_s", r.record.time_sim_s},
+              {"time_cpu_s", r.record.time_cpu_s}}
       .dump();
 }
 
@@ -139,6 +140,7 @@ WorkerResult decode_result(const std::string& text) {
   r.record.time_shape_s = j.at("time_shape_s").get<double>();
   r.record.time_fea_s = j.at("time_fea_s").get<double>();
   r.record.time_sim_s = j.at("time_sim_s").get<double>();
+  r.record.time_cpu_s = j.at("time_cpu_s").get<double>();
   return r;
 }
 

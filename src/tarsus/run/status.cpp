@@ -137,6 +137,29 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
         e.provisional_from = static_cast<int>(s.column_int(0));
       }
     }
+    // Processor times: of the computed evaluations stored, and of the pending ones.
+    int n = 0, individuals = 0, cached = 0;
+    double sum = 0.0;
+    if (db.has_column("individuals", "time_cpu_s")) {
+      Statement s = db.prepare(
+          "SELECT count(time_cpu_s), total(time_cpu_s) FROM individuals WHERE env = ? AND from_cache = 0 "
+          "AND time_cpu_s > 0");
+      s.bind(1, name);
+      if (s.step()) n += static_cast<int>(s.column_int(0)), sum += s.column_double(1);
+      Statement c = db.prepare("SELECT count(*), total(from_cache) FROM individuals WHERE env = ?");
+      c.bind(1, name);
+      if (c.step()) individuals = static_cast<int>(c.column_int(0)), cached = static_cast<int>(c.column_double(1));
+    }
+    if (db.has_column("pending", "time_cpu_s")) {
+      Statement s = db.prepare("SELECT count(time_cpu_s), total(time_cpu_s) FROM pending WHERE env = ? AND time_cpu_s > 0");
+      s.bind(1, name);
+      if (s.step()) n += static_cast<int>(s.column_int(0)), sum += s.column_double(1);
+    }
+    e.cpu_from = n;
+    if (n >= kMinProcessorTimes) {
+      const double computed = individuals > 0 ? 1.0 - static_cast<double>(cached) / individuals : 1.0;
+      e.cpu_per_evaluation_s = sum / n * computed / per_run;
+    }
   }
   bool known = true;
   double left = 0.0;
@@ -144,8 +167,8 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
     EnvironmentProgress& e = envs[r.key.env];
     if (r.state == "done") {
       r.remaining_s = 0.0;
-    } else if (e.wall_per_evaluation_s) {
-      r.remaining_s = std::max(0, r.planned - r.evaluations - r.pending) * *e.wall_per_evaluation_s;
+    } else if (const auto per = e.per_evaluation_s()) {
+      r.remaining_s = std::max(0, r.planned - r.evaluations - r.pending) * *per;
     }
     if (r.remaining_s) {
       e.remaining_s = e.remaining_s.value_or(0.0) + *r.remaining_s;
@@ -200,13 +223,24 @@ std::string to_text(const ExperimentProgress& p, const std::string& dir_label) {
   for (const EnvironmentProgress& e : p.environments) {
     std::string ev = std::to_string(e.evaluations + e.pending) + "/" + std::to_string(e.planned);
     std::string per = "-";
-    if (e.wall_per_evaluation_s) {
+    auto seconds = [](double t) {
       char v[32];
-      if (*e.wall_per_evaluation_s < 60.0)
-        std::snprintf(v, sizeof v, "%.1f s", *e.wall_per_evaluation_s);
+      if (t < 60.0)
+        std::snprintf(v, sizeof v, "%.1f s", t);
       else
-        std::snprintf(v, sizeof v, "%s", format_duration(*e.wall_per_evaluation_s).c_str());
-      per = v;
+        std::snprintf(v, sizeof v, "%s", format_duration(t).c_str());
+      return std::string(v);
+    };
+    if (e.cpu_per_evaluation_s) {
+      per = seconds(*e.cpu_per_evaluation_s) + " cpu";
+      footnote += "  cpu " + e.env + ": from the processor time of its " + std::to_string(e.cpu_from) +
+                  " computed evaluations that carry one" +
+                  (e.wall_per_evaluation_s ? "; the wall time of its stored generations gives " +
+                                                 seconds(*e.wall_per_evaluation_s)
+                                           : std::string()) +
+                  "\n";
+    } else if (e.wall_per_evaluation_s) {
+      per = seconds(*e.wall_per_evaluation_s);
       if (e.provisional) {
         per += "*";
         footnote += "  * " + e.env + ": " +
@@ -232,7 +266,9 @@ std::string to_text(const ExperimentProgress& p, const std::string& dir_label) {
   }
   o << footnote;
   o << "  (per evaluation: the wall time of its stored generations per individual, at the experiment's\n"
-       "   concurrency; time the machine gave to other work in those generations is counted in it)\n";
+       "   concurrency; time the machine gave to other work in those generations is counted in it;\n"
+       "   cpu: where " << kMinProcessorTimes << " or more evaluations carry their processor time, from that, which\n"
+       "   does not count it)\n";
   const int done = p.evaluations + p.pending;
   std::snprintf(buf, sizeof buf, "%d of %d evaluations (%.0f %%)", done, p.planned,
                 p.planned > 0 ? 100.0 * done / p.planned : 0.0);

@@ -23,7 +23,7 @@ CREATE TABLE IF NOT EXISTS individuals(
   status TEXT NOT NULL, reject_kind TEXT NOT NULL, reject_reason TEXT NOT NULL,
   fitness REAL, torque_mean_nm REAL, env_torque_mean_nm REAL, occupancy_percent REAL,
   voxel_count INTEGER NOT NULL, record TEXT NOT NULL, from_cache INTEGER NOT NULL,
-  time_shape_s REAL, time_fea_s REAL, time_sim_s REAL,
+  time_shape_s REAL, time_fea_s REAL, time_sim_s REAL, time_cpu_s REAL,
   PRIMARY KEY(env, repeat, birth));
 CREATE TABLE IF NOT EXISTS population(
   env TEXT NOT NULL, repeat INTEGER NOT NULL, generation INTEGER NOT NULL,
@@ -39,7 +39,7 @@ CREATE TABLE IF NOT EXISTS generations(
 CREATE TABLE IF NOT EXISTS pending(
   env TEXT NOT NULL, repeat INTEGER NOT NULL, generation INTEGER NOT NULL,
   genome TEXT NOT NULL, record TEXT NOT NULL,
-  time_shape_s REAL, time_fea_s REAL, time_sim_s REAL,
+  time_shape_s REAL, time_fea_s REAL, time_sim_s REAL, time_cpu_s REAL,
   PRIMARY KEY(env, repeat, generation, genome));
 )sql";
 
@@ -49,11 +49,18 @@ struct AddedColumn {
   const char *table, *column, *type;
 };
 constexpr AddedColumn kAddedColumns[] = {
-    {"pending", "time_shape_s", "REAL"}, {"pending", "time_fea_s", "REAL"}, {"pending", "time_sim_s", "REAL"}};
+    {"pending", "time_shape_s", "REAL"}, {"pending", "time_fea_s", "REAL"}, {"pending", "time_sim_s", "REAL"},
+    {"individuals", "time_cpu_s", "REAL"}, {"pending", "time_cpu_s", "REAL"}};
 
 const char* kIndividualColumns =
     "birth, generation, idx, parent_a, parent_b, operators, genome, fitness, record, from_cache, "
-    "time_shape_s, time_fea_s, time_sim_s";
+    "time_shape_s, time_fea_s, time_sim_s, ";
+
+// time_cpu_s, or NULL where a store written by an older build is read without upgrading it
+// (opened read-only).
+std::string cpu_column(Database& db, const std::string& table, const std::string& prefix) {
+  return db.has_column(table, "time_cpu_s") ? prefix + "time_cpu_s" : "NULL";
+}
 
 StoredIndividual read_individual(const Statement& s) {
   StoredIndividual out;
@@ -73,6 +80,7 @@ StoredIndividual read_individual(const Statement& s) {
   ind.record.time_shape_s = s.column_double(10);
   ind.record.time_fea_s = s.column_double(11);
   ind.record.time_sim_s = s.column_double(12);
+  ind.record.time_cpu_s = s.column_optional_double(13).value_or(0.0);  // NULL: older builds
   return out;
 }
 }  // namespace
@@ -154,8 +162,8 @@ void ExperimentStore::write_generation(const RunKey& run, int generation,
   Statement ins = db_.prepare(
       "INSERT INTO individuals(env, repeat, birth, generation, idx, parent_a, parent_b, operators, "
       "genome, status, reject_kind, reject_reason, fitness, torque_mean_nm, env_torque_mean_nm, "
-      "occupancy_percent, voxel_count, record, from_cache, time_shape_s, time_fea_s, time_sim_s) "
-      "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+      "occupancy_percent, voxel_count, record, from_cache, time_shape_s, time_fea_s, time_sim_s, "
+      "time_cpu_s) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
   int hits = 0;
   for (std::size_t i = 0; i < evaluated.size(); ++i) {
     const evo::Individual& ind = evaluated[i];
@@ -179,7 +187,8 @@ void ExperimentStore::write_generation(const RunKey& run, int generation,
         .bind(19, cached ? 1 : 0)
         .bind(20, r.time_shape_s)
         .bind(21, r.time_fea_s)
-        .bind(22, r.time_sim_s);
+        .bind(22, r.time_sim_s)
+        .bind(23, r.time_cpu_s);
     ins.run();
   }
   Statement pop = db_.prepare(
@@ -206,16 +215,17 @@ void ExperimentStore::write_pending(const RunKey& run, int generation, const std
                                     const EvaluationRecord& record) {
   Statement s = db_.prepare(
       "INSERT OR REPLACE INTO pending(env, repeat, generation, genome, record, time_shape_s, "
-      "time_fea_s, time_sim_s) VALUES(?,?,?,?,?,?,?,?)");
+      "time_fea_s, time_sim_s, time_cpu_s) VALUES(?,?,?,?,?,?,?,?,?)");
   s.bind(1, run.env).bind(2, run.repeat).bind(3, generation).bind(4, genome_json)
       .bind(5, record_to_json(record)).bind(6, record.time_shape_s).bind(7, record.time_fea_s)
-      .bind(8, record.time_sim_s).run();
+      .bind(8, record.time_sim_s).bind(9, record.time_cpu_s).run();
 }
 
 std::vector<std::pair<std::string, EvaluationRecord>> ExperimentStore::load_pending(const RunKey& run,
                                                                                     int generation) {
   Statement s = db_.prepare(
-      "SELECT genome, record, time_shape_s, time_fea_s, time_sim_s FROM pending "
+      "SELECT genome, record, time_shape_s, time_fea_s, time_sim_s, " + cpu_column(db_, "pending", "") +
+      " FROM pending "
       "WHERE env = ? AND repeat = ? AND generation = ? ORDER BY genome");
   s.bind(1, run.env).bind(2, run.repeat).bind(3, generation);
   std::vector<std::pair<std::string, EvaluationRecord>> out;
@@ -225,6 +235,7 @@ std::vector<std::pair<std::string, EvaluationRecord>> ExperimentStore::load_pend
     r.time_shape_s = s.column_optional_double(2).value_or(0.0);
     r.time_fea_s = s.column_optional_double(3).value_or(0.0);
     r.time_sim_s = s.column_optional_double(4).value_or(0.0);
+    r.time_cpu_s = s.column_optional_double(5).value_or(0.0);
     out.emplace_back(s.column_text(0), std::move(r));
   }
   return out;
@@ -240,8 +251,9 @@ std::optional<int> ExperimentStore::last_generation(const RunKey& run) {
 std::vector<evo::Individual> ExperimentStore::load_population(const RunKey& run, int generation) {
   Statement s = db_.prepare(
       "SELECT i.birth, i.generation, i.idx, i.parent_a, i.parent_b, i.operators, i.genome, "
-      "i.fitness, i.record, i.from_cache, i.time_shape_s, i.time_fea_s, i.time_sim_s "
-      "FROM population p JOIN individuals i ON i.env = p.env AND i.repeat = p.repeat AND "
+      "i.fitness, i.record, i.from_cache, i.time_shape_s, i.time_fea_s, i.time_sim_s, " +
+      cpu_column(db_, "individuals", "i.") +
+      " FROM population p JOIN individuals i ON i.env = p.env AND i.repeat = p.repeat AND "
       "i.birth = p.birth WHERE p.env = ? AND p.repeat = ? AND p.generation = ? ORDER BY p.rank");
   s.bind(1, run.env).bind(2, run.repeat).bind(3, generation);
   std::vector<evo::Individual> out;
@@ -250,7 +262,7 @@ std::vector<evo::Individual> ExperimentStore::load_population(const RunKey& run,
 }
 
 std::vector<StoredIndividual> ExperimentStore::load_individuals(const RunKey& run) {
-  Statement s = db_.prepare(std::string("SELECT ") + kIndividualColumns +
+  Statement s = db_.prepare(std::string("SELECT ") + kIndividualColumns + cpu_column(db_, "individuals", "") +
                             " FROM individuals WHERE env = ? AND repeat = ? ORDER BY birth");
   s.bind(1, run.env).bind(2, run.repeat);
   std::vector<StoredIndividual> out;

@@ -34,6 +34,10 @@ struct EvaluationRecord {
   double time_shape_s = 0.0;
   double time_fea_s = 0.0;
   double time_sim_s = 0.0;
+  // Processor time of the thread that ran the whole evaluation (run::Evaluator::evaluate_one;
+  // 0 elsewhere): unlike the wall times above it does not grow when other work takes the
+  // machine, so `tarsus status` estimates from it.
+  double time_cpu_s = 0.0;
 
   bool ok() const { return status == EvalStatus::kOk; }
 };
