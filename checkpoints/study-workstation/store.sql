@@ -10,7 +10,7 @@ CREATE TABLE individuals(
   status TEXT NOT NULL, reject_kind TEXT NOT NULL, reject_reason TEXT NOT NULL,
   fitness REAL, torque_mean_nm REAL, env_torque_mean_nm REAL, occupancy_percent REAL,
   voxel_count INTEGER NOT NULL, record TEXT NOT NULL, from_cache INTEGER NOT NULL,
-  time_shape_s REAL, time_fea_s REAL, time_sim_s REAL,
+  time_shape_s REAL, time_fea_s REAL, time_sim_s REAL, time_cpu_s REAL,
   PRIMARY KEY(env, repeat, birth));
 CREATE TABLE population(
   env TEXT NOT NULL, repeat INTEGER NOT NULL, generation INTEGER NOT NULL,
@@ -25,7 +25,7 @@ CREATE TABLE generations(
   PRIMARY KEY(env, repeat, generation));
 CREATE TABLE pending(
   env TEXT NOT NULL, repeat INTEGER NOT NULL, generation INTEGER NOT NULL,
-  genome TEXT NOT NULL, record TEXT NOT NULL, time_shape_s REAL, time_fea_s REAL, time_sim_s REAL,
+  genome TEXT NOT NULL, record TEXT NOT NULL, time_shape_s REAL, time_fea_s REAL, time_sim_s REAL, time_cpu_s REAL,
   PRIMARY KEY(env, repeat, generation, genome));
 CREATE TABLE cross_evaluations(
   env TEXT NOT NULL, repeat INTEGER NOT NULL, birth INTEGER NOT NULL,

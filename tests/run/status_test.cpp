@@ -187,6 +187,27 @@ TEST(Status, ProcessorTimesGiveTheEstimateWhereEnoughEvaluationsCarryOne) {
                       "time of its stored generations gives 10.0 s"),
             std::string::npos)
       << text;
+
+  // A store an older build began: the timed evaluations are the latest few, not most of
+  // them, so the wall figure stays.
+  RunConfig c2 = c;
+  const RunDirectory old = fresh_dir("cpu_old", c2);
+  {
+    ExperimentStore s(old.store_path().string());
+    s.set_meta("kind", "experiment");
+    s.begin_run(k, 1, 10);
+    for (int g = 0; g < 8; ++g) {
+      auto b = batch(g, 3 * g);
+      for (auto& i : b) i.record.time_cpu_s = g < 4 ? 0.0 : 4.0;  // 12 timed of 24
+      s.write_generation(k, g, b, std::vector<bool>(3, false), b, evo::compute_stats(b, g), 30.0);
+    }
+    store_pending(s, k, 8, 1, 10.0);  // one more untimed (processor time 0): 12 of 25
+  }
+  p = experiment_progress(old, "RUN_DIR", 1);
+  EXPECT_EQ(p.environments[0].cpu_from, 12);
+  EXPECT_FALSE(p.environments[0].cpu_per_evaluation_s);
+  ASSERT_TRUE(p.runs[0].remaining_s);
+  EXPECT_DOUBLE_EQ(*p.runs[0].remaining_s, (33 - 24 - 1) * 10.0);
 }
 
 // Before an environment's first generation is stored, its time per evaluation is the

@@ -156,7 +156,10 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
       if (s.step()) n += static_cast<int>(s.column_int(0)), sum += s.column_double(1);
     }
     e.cpu_from = n;
-    if (n >= kMinProcessorTimes) {
+    // Only where they are most of its computed evaluations: in a store an older build began,
+    // the timed ones are the latest and need not be typical (the legs of late generations).
+    const int computed_rows = individuals - cached + e.pending;
+    if (n >= kMinProcessorTimes && 2 * n >= computed_rows) {
       const double computed = individuals > 0 ? 1.0 - static_cast<double>(cached) / individuals : 1.0;
       e.cpu_per_evaluation_s = sum / n * computed / per_run;
     }
@@ -267,8 +270,8 @@ std::string to_text(const ExperimentProgress& p, const std::string& dir_label) {
   o << footnote;
   o << "  (per evaluation: the wall time of its stored generations per individual, at the experiment's\n"
        "   concurrency; time the machine gave to other work in those generations is counted in it;\n"
-       "   cpu: where " << kMinProcessorTimes << " or more evaluations carry their processor time, from that, which\n"
-       "   does not count it)\n";
+       "   cpu: where " << kMinProcessorTimes << " or more evaluations, and most of them, carry their processor\n"
+       "   time, from that, which does not count it)\n";
   const int done = p.evaluations + p.pending;
   std::snprintf(buf, sizeof buf, "%d of %d evaluations (%.0f %%)", done, p.planned,
                 p.planned > 0 ? 100.0 * done / p.planned : 0.0);

@@ -13,8 +13,8 @@
 // evaluations a run has in flight at once (threads / runs at once, at least 1), marked
 // as provisional; with none of those either it has no estimate yet.
 // Where at least kMinProcessorTimes of an environment's evaluations (computed, not taken
-// from the cache; stored or pending) carry their processor time (builds since 2026-12-23),
-// the estimate uses that instead: their mean processor time × the share of individuals
+// from the cache; stored or pending), and at least half of them, carry their processor
+// time (builds since 2026-12-23), the estimate uses that instead: their mean processor time × the share of individuals
 // computed rather than cached ÷ the evaluations a run has in flight at once. Unlike the wall
 // time it does not grow while other work takes the machine's cores.
 #include <optional>
@@ -48,7 +48,8 @@ struct EnvironmentProgress {
   // From its pending evaluations' own times: no generation of it is stored yet.
   bool provisional = false;
   int provisional_from = 0;                     // the evaluations that mean is over
-  // From its evaluations' processor times (see above); none with fewer than kMinProcessorTimes.
+  // From its evaluations' processor times (see above); none with fewer than kMinProcessorTimes
+  // or fewer than half of its computed evaluations.
   std::optional<double> cpu_per_evaluation_s;
   int cpu_from = 0;                             // evaluations with a processor time
   std::optional<double> remaining_s;            // sum over its runs (run time, not wall time)
