@@ -138,17 +138,18 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
       }
     }
     // Processor times: of the computed evaluations stored, and of the pending ones.
-    int n = 0, individuals = 0, cached = 0;
+    // (e.evaluations already counts its stored individuals, cache hits included.)
+    int n = 0, cached = 0;
     double sum = 0.0;
     if (db.has_column("individuals", "time_cpu_s")) {
       Statement s = db.prepare(
-          "SELECT count(time_cpu_s), total(time_cpu_s) FROM individuals WHERE env = ? AND from_cache = 0 "
-          "AND time_cpu_s > 0");
+          "SELECT count(CASE WHEN from_cache = 0 AND time_cpu_s > 0 THEN 1 END), "
+          "total(CASE WHEN from_cache = 0 AND time_cpu_s > 0 THEN time_cpu_s END), total(from_cache) "
+          "FROM individuals WHERE env = ?");
       s.bind(1, name);
-      if (s.step()) n += static_cast<int>(s.column_int(0)), sum += s.column_double(1);
-      Statement c = db.prepare("SELECT count(*), total(from_cache) FROM individuals WHERE env = ?");
-      c.bind(1, name);
-      if (c.step()) individuals = static_cast<int>(c.column_int(0)), cached = static_cast<int>(c.column_double(1));
+      if (s.step())
+        n += static_cast<int>(s.column_int(0)), sum += s.column_double(1),
+            cached = static_cast<int>(s.column_double(2));
     }
     if (db.has_column("pending", "time_cpu_s")) {
       Statement s = db.prepare("SELECT count(time_cpu_s), total(time_cpu_s) FROM pending WHERE env = ? AND time_cpu_s > 0");
@@ -158,9 +159,9 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
     e.cpu_from = n;
     // Only where they are most of its computed evaluations: in a store an older build began,
     // the timed ones are the latest and need not be typical (the legs of late generations).
-    const int computed_rows = individuals - cached + e.pending;
+    const int computed_rows = e.evaluations - cached + e.pending;
     if (n >= kMinProcessorTimes && 2 * n >= computed_rows) {
-      const double computed = individuals > 0 ? 1.0 - static_cast<double>(cached) / individuals : 1.0;
+      const double computed = e.evaluations > 0 ? 1.0 - static_cast<double>(cached) / e.evaluations : 1.0;
       e.cpu_per_evaluation_s = sum / n * computed / per_run;
     }
   }
