@@ -147,14 +147,19 @@ ExperimentProgress experiment_progress(const RunDirectory& dir, const std::strin
           "total(CASE WHEN from_cache = 0 AND time_cpu_s > 0 THEN time_cpu_s END), total(from_cache) "
           "FROM individuals WHERE env = ?");
       s.bind(1, name);
-      if (s.step())
-        n += static_cast<int>(s.column_int(0)), sum += s.column_double(1),
-            cached = static_cast<int>(s.column_double(2));
+      if (s.step()) {
+        n += static_cast<int>(s.column_int(0));
+        sum += s.column_double(1);
+        cached = static_cast<int>(s.column_double(2));
+      }
     }
     if (db.has_column("pending", "time_cpu_s")) {
       Statement s = db.prepare("SELECT count(time_cpu_s), total(time_cpu_s) FROM pending WHERE env = ? AND time_cpu_s > 0");
       s.bind(1, name);
-      if (s.step()) n += static_cast<int>(s.column_int(0)), sum += s.column_double(1);
+      if (s.step()) {
+        n += static_cast<int>(s.column_int(0));
+        sum += s.column_double(1);
+      }
     }
     e.cpu_from = n;
     // Only where they are most of its computed evaluations: in a store an older build began,
