@@ -40,7 +40,7 @@ INSERT INTO runs VALUES('fluid',0,1,15,'done');
 INSERT INTO runs VALUES('fluid',1,2,15,'done');
 INSERT INTO runs VALUES('fluid',2,3,15,'done');
 INSERT INTO runs VALUES('fluid',3,4,15,'done');
-INSERT INTO runs VALUES('fluid',4,5,15,'running');
+INSERT INTO runs VALUES('fluid',4,5,15,'done');
 INSERT INTO runs VALUES('gravel',0,1,15,'done');
 INSERT INTO runs VALUES('gravel',1,2,15,'done');
 INSERT INTO runs VALUES('gravel',2,3,15,'done');
