@@ -4,11 +4,13 @@
 #   generations) → cross-evaluation (as the study: one stride, the diagonal stored) and the
 #   same on 4 gravel lanes no leg was selected on (`--lanes 4`, ~20 min more) → comparison
 #   tables → HTML report → best legs.
-# About a day on 2 cores (measured: soil under 20 min, gravel ~12 h; water ~12–14 h expected); `nice` it to keep the
-# machine usable. Re-running continues where it stopped: finished runs are skipped, a
-# killed run resumes from its last stored evaluation, and the cross table is cached in
-# the store. On a fresh clone with a committed checkpoint (checkpoints/, see its
-# README) the store is first rebuilt from it.
+# About a day on 2 cores (measured in the study's run, two runs at a time beside other
+# work: soil 0.08 h, gravel 23.2 h and water 21.2 h of run time, ~22 h of the two cores);
+# `nice` it to keep the machine usable. Re-running continues where it stopped: finished
+# runs are skipped, a killed run resumes from its last stored evaluation, and the cross
+# table is cached in the store. Where a checkpoint folder exists (scripts/checkpoint.sh;
+# the study's complete one is in git history at c34b6a5, docs/results.md) and the run
+# directory does not, the store is first rebuilt from it.
 #
 # Usage: scripts/study-workstation.sh [REPORT_DIR]   (default docs/results/study-workstation)
 # Environment: TARSUS (the binary; default build/apps/tarsus/tarsus, built if missing);
