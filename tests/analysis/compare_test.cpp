@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "test_runs.hpp"
 #include "tarsus/analysis/json_util.hpp"
@@ -63,6 +65,55 @@ TEST(Compare, ACurveStillMovingAtTheEndIsMarkedStillImproving) {
   c.generation = {0, 1, 2, 3};
   c.convergence_generation = c.generation[convergence_index(series)];
   EXPECT_TRUE(still_improving(c));
+}
+
+// The 1 % rule reads a curve whose last step is flat as converged, however fast it fell
+// before (the workstation study's soil: "converged at 14" while the best fell 2.5 % a
+// generation over generations 10–15). The recent change says how fast it still moved.
+TEST(Compare, RecentChangeSaysHowFastTheBestWasStillFalling) {
+  FitnessCurves c;
+  c.env = "soil";
+  const std::vector<double> series = {2.0, 1.0, 0.8, 0.65, 0.55, 0.5, 0.5};
+  for (std::size_t g = 0; g < series.size(); ++g) {
+    c.generation.push_back(static_cast<int>(g));
+    MeanSe m;
+    m.n = 5;
+    m.mean = series[g];
+    c.best.push_back(m);
+    c.mean.push_back(m);
+    c.worst.push_back(m);
+  }
+  c.convergence_generation = c.generation[convergence_index(series)];
+  EXPECT_EQ(c.convergence_generation, 5);  // within 1 % of the final value from generation 5 on
+  EXPECT_FALSE(still_improving(c));
+  // Over generations 1–6 it halved: 0.5^(1/5) − 1 = −12.94 % a generation.
+  EXPECT_NEAR(recent_best_change(c), std::pow(0.5, 0.2) - 1.0, 1e-12);
+  EXPECT_EQ(recent_best_change_label(c), "-12.9 %/gen");
+  EXPECT_NEAR(recent_best_change(c, 1), 0.0, 1e-15);  // the flat last step alone
+  EXPECT_EQ(recent_best_change_label(c, 1), "+0.0 %/gen");
+  EXPECT_NEAR(recent_best_change(c, 6), std::pow(0.25, 1.0 / 6.0) - 1.0, 1e-12);
+  // Too short a curve, or a window that is not one: not a number, said as "n/a".
+  EXPECT_TRUE(std::isnan(recent_best_change(c, 7)));
+  EXPECT_TRUE(std::isnan(recent_best_change(c, 0)));
+  EXPECT_EQ(recent_best_change_label(c, 7), "n/a");
+  // A mean best that is not a positive finite number at either end (all rejected: inf).
+  c.best[1].mean = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(std::isnan(recent_best_change(c)));
+  c.best[1].mean = 1.0;
+  // The text table and the JSON carry it beside the convergence generation.
+  Comparison cmp;
+  cmp.curves = {c};
+  const std::string text = to_text(cmp);
+  EXPECT_NE(text.find("mean best, last 5 gens"), std::string::npos) << text;
+  EXPECT_NE(text.find("-12.9 %/gen"), std::string::npos) << text;
+  const auto j = to_json(c);
+  EXPECT_NEAR(j["recent_best_change_per_generation"].get<double>(), std::pow(0.5, 0.2) - 1.0, 1e-12);
+  EXPECT_EQ(j["recent_window"], kRecentWindow);
+  c.best.resize(3);
+  c.mean.resize(3);
+  c.worst.resize(3);
+  c.generation.resize(3);
+  EXPECT_TRUE(to_json(c)["recent_best_change_per_generation"].is_null());
 }
 
 TEST(Compare, CurvesConvergenceAndTests) {

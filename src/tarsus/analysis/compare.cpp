@@ -149,6 +149,8 @@ nlohmann::json to_json(const FitnessCurves& c) {
           {"worst", series(c.worst)},
           {"convergence_generation", c.convergence_generation},
           {"still_improving", still_improving(c)},
+          {"recent_best_change_per_generation", json_number(recent_best_change(c))},
+          {"recent_window", kRecentWindow},
           {"repeat_convergence_generation", c.repeat_convergence},
           {"unfinished", [&] {
              nlohmann::json u = nlohmann::json::array();
@@ -178,7 +180,7 @@ nlohmann::json to_json(const Comparison& c) {
   for (const auto& b : c.baselines) baselines.push_back(to_json(b));
   return {{"environments", c.environments},
           {"baselines", baselines},
-          {"convergence_definition", "first generation after which the mean best fitness stays within 1% of its final value; still_improving: that is the last generation, so the curve had not converged"},
+          {"convergence_definition", "first generation after which the mean best fitness stays within 1% of its final value; still_improving: that is the last generation, so the curve had not converged; recent_best_change_per_generation: the mean best's geometric relative change per generation over the last recent_window generations (-0.025: falling 2.5 % a generation)"},
           {"fitness", curves},
           {"final_fitness_tests", tests},
           {"cross", to_json(c.cross)},
@@ -194,18 +196,35 @@ std::string convergence_label(const FitnessCurves& c) {
   return std::to_string(c.convergence_generation) + (still_improving(c) ? " (still improving)" : "");
 }
 
+double recent_best_change(const FitnessCurves& c, int window) {
+  const auto n = static_cast<int>(c.best.size());
+  if (window < 1 || n < window + 1) return std::nan("");
+  const double last = c.best[n - 1].mean, before = c.best[n - 1 - window].mean;
+  if (!(std::isfinite(last) && std::isfinite(before) && last > 0.0 && before > 0.0)) return std::nan("");
+  return std::pow(last / before, 1.0 / window) - 1.0;
+}
+
+std::string recent_best_change_label(const FitnessCurves& c, int window) {
+  const double r = recent_best_change(c, window);
+  if (std::isnan(r)) return "n/a";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%+.1f %%/gen", 100.0 * r);
+  return buf;
+}
+
 std::string to_text(const Comparison& c) {
   std::ostringstream s;
   char buf[160];
   s << "Fitness (final generation, mean ± se over repeats; lower is better) and convergence\n";
-  std::snprintf(buf, sizeof buf, "  %-12s %-8s %-20s %-20s %-20s %s\n", "env", "repeats", "best", "mean",
-                "worst", "converged at gen (mean best within 1%)");
+  std::snprintf(buf, sizeof buf, "  %-12s %-8s %-20s %-20s %-20s %-40s %s\n", "env", "repeats", "best", "mean",
+                "worst", "converged at gen (mean best within 1%)", "mean best, last 5 gens");
   s << buf;
   for (const auto& x : c.curves) {
     std::snprintf(buf, sizeof buf, "  %-12s %-8d ", x.env.c_str(), static_cast<int>(x.repeat_convergence.size()));
     s << buf << pad_right(format_mean_se(x.final_best.mean, x.final_best.se), 20) << " "
       << pad_right(format_mean_se(x.final_mean.mean, x.final_mean.se), 20) << " "
-      << pad_right(format_mean_se(x.final_worst.mean, x.final_worst.se), 20) << " " << convergence_label(x) << "\n";
+      << pad_right(format_mean_se(x.final_worst.mean, x.final_worst.se), 20) << " "
+      << pad_right(convergence_label(x), 40) << " " << recent_best_change_label(x) << "\n";
   }
   for (const auto& x : c.curves)
     if (const std::string note = unfinished_note(x); !note.empty()) s << "  (" << note << ")\n";

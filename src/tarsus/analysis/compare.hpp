@@ -49,6 +49,16 @@ std::string start_to_final_line(const FitnessCurves& c, int env_width = 0);
 // converged. convergence_label: the generation, with "(still improving)" in that case.
 bool still_improving(const FitnessCurves& c);
 std::string convergence_label(const FitnessCurves& c);
+// The mean best's relative change per generation over the curve's last `window`
+// generations, geometric: (last / window generations before)^(1/window) − 1, so −0.025 is
+// falling 2.5 % a generation. The 1 % rule looks only at how far the last generations lie
+// from the final value: a curve whose last step is flat reads "converged" however fast it
+// fell before. This says how fast it was still moving. NaN with fewer than window + 1
+// generations or a mean best that is not positive and finite at either end.
+inline constexpr int kRecentWindow = 5;
+double recent_best_change(const FitnessCurves& c, int window = kRecentWindow);
+// "-2.5 %/gen" (one decimal), or "n/a" where recent_best_change is NaN.
+std::string recent_best_change_label(const FitnessCurves& c, int window = kRecentWindow);
 // "soil: 2 unfinished, their last stored generation taken as final: soil r0 at 3/15, …";
 // empty when every repeat of the environment is finished (compare's text, the report).
 std::string unfinished_note(const FitnessCurves& c);

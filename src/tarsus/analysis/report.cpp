@@ -111,7 +111,9 @@ std::string averages_html(const EnvAverages& a, const std::vector<std::string>& 
 std::string fitness_table_html(const Comparison& c) {
   std::ostringstream s;
   s << "<table class=\"grid\"><thead><tr><th>environment</th><th>repeats</th><th>final best</th>"
-       "<th>final mean</th><th>final worst</th><th>converged at generation</th><th>per repeat</th></tr></thead><tbody>";
+       "<th>final mean</th><th>final worst</th><th>converged at generation</th><th>per repeat</th>"
+       "<th title=\"the mean best's relative change per generation over the last 5 generations\">mean best, last 5 "
+       "generations</th></tr></thead><tbody>";
   for (const auto& x : c.curves) {
     s << "<tr><th>" << esc(x.env) << "</th><td>" << x.repeat_convergence.size() << "</td><td>"
       << esc(format_mean_se(x.final_best.mean, x.final_best.se)) << "</td><td>"
@@ -119,7 +121,7 @@ std::string fitness_table_html(const Comparison& c) {
       << esc(format_mean_se(x.final_worst.mean, x.final_worst.se)) << "</td><td>" << esc(convergence_label(x))
       << "</td><td><small>";
     for (std::size_t k = 0; k < x.repeat_convergence.size(); ++k) s << (k ? ", " : "") << x.repeat_convergence[k];
-    s << "</small></td></tr>";
+    s << "</small></td><td>" << esc(recent_best_change_label(x)) << "</td></tr>";
   }
   s << "</tbody></table>";
   s << "<p>From the first generation to the final one (mean ± se over repeats; ×: final ÷ first):</p><ul>";
