@@ -216,8 +216,9 @@ std::string to_text(const Comparison& c) {
   std::ostringstream s;
   char buf[160];
   s << "Fitness (final generation, mean ± se over repeats; lower is better) and convergence\n";
+  const std::string recent = "mean best, last " + std::to_string(kRecentWindow) + " gens";
   std::snprintf(buf, sizeof buf, "  %-12s %-8s %-20s %-20s %-20s %-40s %s\n", "env", "repeats", "best", "mean",
-                "worst", "converged at gen (mean best within 1%)", "mean best, last 5 gens");
+                "worst", "converged at gen (mean best within 1%)", recent.c_str());
   s << buf;
   for (const auto& x : c.curves) {
     std::snprintf(buf, sizeof buf, "  %-12s %-8d ", x.env.c_str(), static_cast<int>(x.repeat_convergence.size()));

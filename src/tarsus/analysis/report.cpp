@@ -112,8 +112,8 @@ std::string fitness_table_html(const Comparison& c) {
   std::ostringstream s;
   s << "<table class=\"grid\"><thead><tr><th>environment</th><th>repeats</th><th>final best</th>"
        "<th>final mean</th><th>final worst</th><th>converged at generation</th><th>per repeat</th>"
-       "<th title=\"the mean best's relative change per generation over the last 5 generations\">mean best, last 5 "
-       "generations</th></tr></thead><tbody>";
+       "<th title=\"the mean best's relative change per generation over the last "
+    << kRecentWindow << " generations\">mean best, last " << kRecentWindow << " generations</th></tr></thead><tbody>";
   for (const auto& x : c.curves) {
     s << "<tr><th>" << esc(x.env) << "</th><td>" << x.repeat_convergence.size() << "</td><td>"
       << esc(format_mean_se(x.final_best.mean, x.final_best.se)) << "</td><td>"
